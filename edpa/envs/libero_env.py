@@ -1,0 +1,244 @@
+"""A thin wrapper over the real LIBERO benchmark that renders only what a policy consumes.
+
+Rendering on CPU (EGL + Mesa llvmpipe) dominates rollout time: the scenes have ~300k faces and the
+table reflection draws them twice. We therefore (1) never let robosuite render camera observables on
+every step, (2) render only the cameras a caller asks for, only on the steps it asks, and (3) turn off
+multisampling and reflections by default (mean pixel change ~2/255; `benchmarks/env_throughput.py`
+measures speed and pixel change of each setting).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from edpa.envs.suites import NOOP_ACTION, WARMUP_STEPS, TaskSpec, get_task, load_init_states
+
+# One llvmpipe thread per simulator: we run one simulator per worker process instead.
+os.environ.setdefault("MUJOCO_GL", "egl")
+os.environ.setdefault("PYOPENGL_PLATFORM", os.environ["MUJOCO_GL"])
+os.environ.setdefault("LP_NUM_THREADS", "1")
+
+CAMERAS: dict[str, str] = {"agentview": "agentview", "wrist": "robot0_eye_in_hand"}
+
+
+class UnknownCameraError(ValueError):
+    pass
+
+
+@dataclass(frozen=True)
+class RenderSettings:
+    """What the offscreen renderer draws. LIBERO's defaults are all True."""
+
+    multisampling: bool = False
+    reflections: bool = False
+    shadows: bool = True
+    skybox: bool = True
+
+    @classmethod
+    def libero_default(cls) -> "RenderSettings":
+        return cls(multisampling=True, reflections=True, shadows=True, skybox=True)
+
+
+def to_policy_frame(frame: np.ndarray) -> np.ndarray:
+    """LIBERO renders upside down (OpenGL convention); policies see it rotated 180 degrees, as OpenVLA."""
+    return np.ascontiguousarray(frame[::-1, ::-1])
+
+
+def quat_xyzw_to_axis_angle(quat: np.ndarray) -> np.ndarray:
+    quat = np.asarray(quat, dtype=np.float64).copy()
+    quat[3] = np.clip(quat[3], -1.0, 1.0)
+    den = np.sqrt(1.0 - quat[3] * quat[3])
+    if np.isclose(den, 0.0):
+        return np.zeros(3)
+    return quat[:3] * 2.0 * np.arccos(quat[3]) / den
+
+
+def proprio_from_raw(raw_obs: dict) -> np.ndarray:
+    """eef position (3), eef axis-angle (3), gripper finger qpos (2), as OpenVLA-OFT's LIBERO state."""
+    return np.concatenate(
+        [
+            raw_obs["robot0_eef_pos"],
+            quat_xyzw_to_axis_angle(raw_obs["robot0_eef_quat"]),
+            raw_obs["robot0_gripper_qpos"],
+        ]
+    ).astype(np.float32)
+
+
+@dataclass
+class Observation:
+    """What a policy may see. Object state is deliberately absent (experts read `LiberoEnv.raw_obs`)."""
+
+    instruction: str
+    proprio: np.ndarray
+    images: dict[str, np.ndarray] = field(default_factory=dict)  # rotated, uint8 [H, W, 3]
+    frames: dict[str, np.ndarray] = field(default_factory=dict)  # as rendered, what LIBERO's HDF5 stores
+
+
+class LiberoEnv:
+    """One LIBERO task. `reset()` places objects, runs the 10 no-op warm-up steps, returns the first observation.
+
+    Args:
+        task: a `TaskSpec` or `(suite, task_index)`.
+        image_size: square camera resolution the policy consumes.
+        cameras: cameras that may be rendered (subset of "agentview", "wrist"); empty = physics only.
+        render_settings: see `RenderSettings`; the fast setting is the default.
+    """
+
+    def __init__(
+        self,
+        task: TaskSpec | tuple[str, int],
+        image_size: int = 128,
+        cameras: tuple[str, ...] = ("agentview", "wrist"),
+        render_settings: RenderSettings = RenderSettings(),
+    ):
+        from libero.libero.envs.env_wrapper import ControlEnv
+
+        self.task = task if isinstance(task, TaskSpec) else get_task(*task)
+        unknown = [c for c in cameras if c not in CAMERAS]
+        if unknown:
+            raise UnknownCameraError(f"unknown camera(s) {unknown}; allowed: {list(CAMERAS)}")
+        if not isinstance(image_size, int) or not 16 <= image_size <= 640:
+            raise ValueError(f"image_size must be an int in [16, 640], got {image_size!r}")
+        self.cameras = tuple(cameras)
+        self.image_size = image_size
+        self.render_settings = render_settings
+        with contextlib.redirect_stdout(io.StringIO()):
+            self.raw = ControlEnv(
+                bddl_file_name=str(self.task.bddl_path),
+                camera_names=[CAMERAS[c] for c in CAMERAS],
+                camera_heights=image_size,
+                camera_widths=image_size,
+                # We render ourselves, on demand: robosuite would render every camera on every step.
+                use_camera_obs=False,
+                has_offscreen_renderer=bool(self.cameras),
+            )
+        self._init_states: np.ndarray | None = None
+        self._configured_context = None
+        self.raw_obs: dict = {}
+        self.steps = 0
+
+    @property
+    def instruction(self) -> str:
+        return self.task.instruction
+
+    @property
+    def max_steps(self) -> int:
+        return self.task.max_steps
+
+    @property
+    def init_states(self) -> np.ndarray:
+        if self._init_states is None:
+            self._init_states = load_init_states(self.task)
+        return self._init_states
+
+    def reset(
+        self,
+        init_state_index: int | None = None,
+        seed: int | None = None,
+        render: tuple[str, ...] | bool = True,
+    ) -> Observation:
+        """Evaluation: `init_state_index` picks one of the 50 fixed states. Collection: `seed` samples new
+        placements from the BDDL regions (never the evaluation states)."""
+        if init_state_index is not None and seed is not None:
+            raise ValueError("pass either init_state_index (evaluation) or seed (new placements), not both")
+        if seed is not None:
+            self.raw.seed(int(seed))
+        # LIBERO's reset rebuilds the simulator and its render context.
+        self._release_render_context()
+        self.raw_obs = self.raw.reset()
+        if init_state_index is not None:
+            states = self.init_states
+            if not 0 <= init_state_index < len(states):
+                raise IndexError(f"init_state_index {init_state_index} out of range 0..{len(states) - 1}")
+            self.raw_obs = self.raw.set_init_state(states[init_state_index])
+        for _ in range(WARMUP_STEPS):
+            self.raw_obs, _, _, _ = self.raw.step(NOOP_ACTION)
+        self.steps = 0
+        return self.observe(render)
+
+    def step(self, action: np.ndarray, render: tuple[str, ...] | bool = True) -> tuple[Observation, bool]:
+        """One control step. Returns the observation and LIBERO's own success flag (`done`)."""
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != (7,) or not np.all(np.isfinite(action)):
+            raise ValueError(f"action must be 7 finite numbers, got shape {action.shape}")
+        self.raw_obs, _, done, _ = self.raw.step(np.clip(action, -1.0, 1.0))
+        self.steps += 1
+        return self.observe(render), bool(done)
+
+    def observe(self, render: tuple[str, ...] | bool = True) -> Observation:
+        cameras = self.cameras if render is True else (() if render is False else tuple(render))
+        frames = self.render(cameras) if cameras else {}
+        return Observation(
+            instruction=self.instruction,
+            proprio=proprio_from_raw(self.raw_obs),
+            images={c: to_policy_frame(f) for c, f in frames.items()},
+            frames=frames,
+        )
+
+    def render(self, cameras: tuple[str, ...]) -> dict[str, np.ndarray]:
+        """Frames as LIBERO renders them (upside down), uint8 [H, W, 3]."""
+        missing = [c for c in cameras if c not in self.cameras]
+        if missing:
+            raise UnknownCameraError(f"camera(s) {missing} not enabled for this env (enabled: {self.cameras})")
+        self._apply_render_settings()
+        sim = self.raw.env.sim
+        self._make_current()
+        return {
+            c: sim.render(camera_name=CAMERAS[c], width=self.image_size, height=self.image_size)
+            for c in cameras
+        }
+
+    def _render_context(self):
+        return getattr(getattr(self.raw.env, "sim", None), "_render_context_offscreen", None)
+
+    def _make_current(self) -> None:
+        # robosuite never makes its GL context current before drawing: with two simulators in one
+        # process the other one's scene would be drawn (measured: garbage frames).
+        context = self._render_context()
+        if context is not None:
+            context.gl_ctx.make_current()
+
+    def _release_render_context(self) -> None:
+        """Free the GL objects now, in their own context.
+
+        robosuite's sim and render context reference each other, so the garbage collector frees them
+        later, whenever it runs, in whatever GL context is current then: that deletes another context's
+        textures by id (measured: frames turned to noise after an earlier env was closed)."""
+        context = self._render_context()
+        if context is None:
+            return
+        context.gl_ctx.make_current()
+        context.con.free()
+        context.gl_ctx.free()
+        self._configured_context = None
+
+    def _apply_render_settings(self) -> None:
+        import mujoco
+
+        context = self.raw.env.sim._render_context_offscreen
+        if context is self._configured_context:
+            return
+        # LIBERO rebuilds the simulator (and its render context) on every reset.
+        settings = self.render_settings
+        offsamples = 4 if settings.multisampling else 0
+        if context.model.vis.quality.offsamples != offsamples:
+            # Multisampling is baked into the GL framebuffer: rebuild it.
+            context.model.vis.quality.offsamples = offsamples
+            context.gl_ctx.make_current()
+            context.con.free()
+            context._set_mujoco_context_and_buffers()
+        flags = context.scn.flags
+        flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = int(settings.reflections)
+        flags[mujoco.mjtRndFlag.mjRND_SHADOW] = int(settings.shadows)
+        flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = int(settings.skybox)
+        self._configured_context = context
+
+    def close(self) -> None:
+        self._release_render_context()
+        with contextlib.suppress(Exception):
+            self.raw.close()

@@ -1,0 +1,185 @@
+"""Top-down grasp planning from collision geometry.
+
+Two grasp kinds, both with the fingers pointing down:
+
+- ``across``: the fingers close across the object's narrowest horizontal width (cans, boxes,
+  bottles, books) at a height below its top;
+- ``rim``: for objects wider than the open gripper (bowls, mugs, ramekins) the fingers pinch the
+  wall, one finger inside, one outside, the finger axis radial.
+
+Candidates are scored against a crude model of the open gripper swept straight down from above
+(two finger columns and the hand): points of any geom (other objects, fixtures, and the object
+itself) inside those volumes count as collisions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from edpa.experts.scene import Scene
+
+# Panda gripper, relative to the eef site (the pads' centre), finger axis = local x.
+FINGER_INNER = 0.037  # eef site to the inner face of an open finger's pad (opening ~0.078 m)
+FINGER_OUTER = 0.053  # ... to the finger's outer face
+FINGER_HALF_WIDTH = 0.012  # across the finger axis
+FINGERTIP_BELOW_EEF = 0.011
+HAND_BOTTOM_ABOVE_EEF = 0.047
+HAND_HALF_LENGTH = 0.105  # along the finger axis
+HAND_HALF_WIDTH = 0.035
+MAX_ACROSS_WIDTH = 0.068  # leaves ~5 mm each side inside the ~0.078 m opening
+
+
+@dataclass(frozen=True)
+class GraspPlan:
+    position: np.ndarray  # eef site target at the grasp
+    yaw: float  # finger-axis yaw
+    kind: str  # "across" or "rim"
+    collisions: int  # obstacle points inside the swept gripper
+    clearance: float  # smallest distance (m) of an obstacle point to the swept fingers
+
+
+def sample_geom_points(scene: Scene, geom_ids, per_axis: int = 4) -> np.ndarray:
+    """Points filling each collision box (all LIBERO object collision geoms are boxes)."""
+    model, data = scene.model, scene.data
+    grid = np.linspace(-1.0, 1.0, per_axis)
+    unit = np.array(np.meshgrid(grid, grid, grid)).reshape(3, -1).T
+    chunks = []
+    for gid in geom_ids:
+        if model.geom_type[gid] == 0:  # plane (floor): handled as the support height instead
+            continue
+        half = model.geom_size[gid][:3].copy()
+        if model.geom_type[gid] in (2, 3, 5):  # sphere, capsule, cylinder: use bounding box
+            half = np.array([half[0], half[0], half[1] if model.geom_type[gid] != 2 else half[0]])
+        if model.geom_type[gid] == 7:  # mesh: its vertices
+            chunks.append(scene.geom_points([gid]))
+            continue
+        mat = data.geom_xmat[gid].reshape(3, 3)
+        chunks.append(data.geom_xpos[gid] + (unit * half) @ mat.T)
+    return np.concatenate(chunks, axis=0) if chunks else np.zeros((0, 3))
+
+
+def object_geom_ids(scene: Scene, name: str) -> np.ndarray:
+    return scene._geom_ids(scene.get_object(name).contact_geoms)
+
+
+def obstacle_points(scene: Scene, exclude: tuple[str, ...] = ()) -> np.ndarray:
+    """Points of every object and fixture except ``exclude`` (the robot is never included)."""
+    chunks = []
+    for name in list(scene.env.objects_dict) + list(scene.env.fixtures_dict):
+        if name in exclude:
+            continue
+        ids = object_geom_ids(scene, name)
+        if len(ids):
+            chunks.append(sample_geom_points(scene, ids))
+    return np.concatenate(chunks, axis=0) if chunks else np.zeros((0, 3))
+
+
+def _swept_gripper_hits(points: np.ndarray, position: np.ndarray, yaw: float) -> tuple[int, float]:
+    """(points inside, min distance to) the open gripper swept down from above to ``position``."""
+    if len(points) == 0:
+        return 0, 1.0
+    axis = np.array([np.cos(yaw), np.sin(yaw)])
+    perp = np.array([-axis[1], axis[0]])
+    rel = points[:, :2] - position[:2]
+    along = rel @ axis
+    across = rel @ perp
+    height = points[:, 2] - position[2]
+    finger_centre = (FINGER_INNER + FINGER_OUTER) / 2
+    finger_half_thickness = (FINGER_OUTER - FINGER_INNER) / 2
+    collisions = 0
+    clearance = np.inf
+    for side in (-1.0, 1.0):
+        d_along = np.abs(along - side * finger_centre) - finger_half_thickness
+        d_across = np.abs(across) - FINGER_HALF_WIDTH
+        below = -FINGERTIP_BELOW_EEF - height  # > 0 when the point is under the fingertip
+        inside = (d_along < 0) & (d_across < 0) & (below < 0)
+        collisions += int(inside.sum())
+        outside = np.sqrt(np.maximum(d_along, 0) ** 2 + np.maximum(d_across, 0) ** 2 + np.maximum(below, 0) ** 2)
+        clearance = min(clearance, float(outside.min()))
+    hand = (
+        (np.abs(along) < HAND_HALF_LENGTH)
+        & (np.abs(across) < HAND_HALF_WIDTH)
+        & (height > HAND_BOTTOM_ABOVE_EEF)
+    )
+    collisions += int(hand.sum())
+    return collisions, clearance
+
+
+def _min_width_direction(points_xy: np.ndarray, n_angles: int = 90) -> tuple[float, float, np.ndarray]:
+    """(yaw, width, centre) of the narrowest horizontal projection of a point set."""
+    best = (0.0, np.inf, points_xy.mean(axis=0))
+    for yaw in np.linspace(0.0, np.pi, n_angles, endpoint=False):
+        axis = np.array([np.cos(yaw), np.sin(yaw)])
+        proj = points_xy @ axis
+        width = proj.max() - proj.min()
+        if width < best[1]:
+            perp = np.array([-axis[1], axis[0]])
+            perp_proj = points_xy @ perp
+            centre = axis * (proj.max() + proj.min()) / 2 + perp * (perp_proj.max() + perp_proj.min()) / 2
+            best = (float(yaw), float(width), centre)
+    return best
+
+
+def plan_grasps(
+    scene: Scene,
+    name: str,
+    current_yaw: float,
+    robot_base_xy: np.ndarray,
+    support_z: float | None = None,
+) -> list[GraspPlan]:
+    """Grasp candidates for object ``name``, best first (fewest collisions, then preferences)."""
+    own = sample_geom_points(scene, object_geom_ids(scene, name), per_axis=5)
+    others = obstacle_points(scene, exclude=(name,))
+    bottom, top = own[:, 2].min(), own[:, 2].max()
+    floor = bottom if support_z is None else support_z
+    height = top - bottom
+    centre_xy = (own[:, :2].min(axis=0) + own[:, :2].max(axis=0)) / 2
+    candidates: list[tuple[float, GraspPlan]] = []
+
+    def consider(position, yaw, kind, preference):
+        position = np.array(position, dtype=float)
+        if position[2] - FINGERTIP_BELOW_EEF < floor + 0.001:
+            position[2] = floor + FINGERTIP_BELOW_EEF + 0.001
+        hits_other, clear_other = _swept_gripper_hits(others, position, yaw)
+        # The object itself must not be under a finger either (that would be a missed approach).
+        hits_own, clear_own = _swept_gripper_hits(own, position, yaw)
+        collisions = hits_other + hits_own
+        clearance = min(clear_other, clear_own)
+        plan = GraspPlan(position, float(yaw), kind, collisions, clearance)
+        # Lower score is better: collisions dominate, then clearance (capped), then preferences.
+        score = collisions * 1.0 - min(clearance, 0.03) * 10.0 + preference
+        candidates.append((score, plan))
+
+    # Across grasps at a few heights, sliced through the object's own cross-section there.
+    for depth in (0.04, 0.03, 0.02, 0.012):
+        pad_z = max(top - depth, bottom + 0.011)
+        slab = own[own[:, 2] >= pad_z - 0.008]
+        yaw, width, centre = _min_width_direction(slab[:, :2])
+        if width <= MAX_ACROSS_WIDTH:
+            turn = abs(((yaw - current_yaw) + np.pi / 2) % np.pi - np.pi / 2)
+            # Prefer grasping low enough to hold firmly, and little wrist rotation.
+            preference = 0.05 * turn + 2.0 * abs(depth - 0.03)
+            consider([centre[0], centre[1], pad_z], yaw, "across", preference)
+
+    # Rim pinches around the wall of wide (hollow) objects.
+    rim_points = own[own[:, 2] >= top - 0.012]
+    radii = np.linalg.norm(rim_points[:, :2] - centre_xy, axis=1)
+    rim_radius = float(np.percentile(radii, 90)) if len(radii) else 0.0
+    if height > 0.025 and rim_radius > 0.03:
+        pad_z = max(top - 0.022, bottom + 0.012)
+        toward_robot = robot_base_xy - centre_xy
+        toward_robot /= max(np.linalg.norm(toward_robot), 1e-6)
+        for angle in np.linspace(-np.pi, np.pi, 24, endpoint=False):
+            u = np.array([np.cos(angle), np.sin(angle)])
+            # Pinch just inside the outer rim so the wall sits between the pads.
+            grasp_xy = centre_xy + u * (rim_radius - 0.006)
+            # Prefer the near side (shorter reach, hand not over the object).
+            preference = 0.2 + 0.1 * (1.0 - float(u @ toward_robot))
+            consider([grasp_xy[0], grasp_xy[1], pad_z], angle, "rim", preference)
+
+    if not candidates:
+        raise ValueError(f"no grasp candidate for {name!r}")
+    candidates.sort(key=lambda item: item[0])
+    return [plan for _, plan in candidates]

@@ -1,0 +1,159 @@
+"""Task primitives as skill generators: pick-and-place, articulated open/close, stove knob.
+
+Each primitive ends when its motion is done; whether the BDDL predicate now holds is checked by
+the caller (:mod:`edpa.experts.expert`) with LIBERO's own predicate, which also decides retries.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from edpa.experts.goals import ExpertGaveUp
+from edpa.experts.grasping import (
+    FINGERTIP_BELOW_EEF,
+    GraspPlan,
+    obstacle_points,
+    plan_grasps,
+    sample_geom_points,
+    object_geom_ids,
+)
+from edpa.experts.motion import GRIPPER_CLOSE, GRIPPER_OPEN
+from edpa.experts.skills import SkillContext
+
+MAX_EEF_Z_ABOVE_TABLE = 0.42  # the Panda reaches this comfortably over the LIBERO tables
+CARRY_MARGIN = 0.04  # clearance under a carried object
+
+
+def robot_base_xy(ctx: SkillContext) -> np.ndarray:
+    scene = ctx.scene
+    root = scene.env.robots[0].robot_model.root_body
+    return np.array(scene.data.body_xpos[scene.model.body_name2id(root)][:2])
+
+
+def table_height(ctx: SkillContext) -> float:
+    """Height of the surface the robot works on (table top or floor), from the robot's base."""
+    scene = ctx.scene
+    root = scene.env.robots[0].robot_model.root_body
+    base_z = float(scene.data.body_xpos[scene.model.body_name2id(root)][2])
+    # LIBERO mounts the Panda base ~0.0-0.1 m below the working surface; objects rest on it.
+    tops = [scene.object_extent(n).lower[2] for n in scene.env.objects_dict]
+    return float(min(tops)) if tops else base_z
+
+
+def _points_near_segment(points: np.ndarray, start_xy, end_xy, radius: float) -> np.ndarray:
+    if len(points) == 0:
+        return points
+    start_xy, end_xy = np.asarray(start_xy), np.asarray(end_xy)
+    seg = end_xy - start_xy
+    length_sq = float(seg @ seg)
+    rel = points[:, :2] - start_xy
+    t = np.clip(rel @ seg / length_sq, 0.0, 1.0) if length_sq > 1e-12 else np.zeros(len(points))
+    closest = start_xy + t[:, None] * seg
+    return points[np.linalg.norm(points[:, :2] - closest, axis=1) < radius]
+
+
+def clear_height(ctx: SkillContext, start_xy, end_xy, exclude: tuple[str, ...], radius: float = 0.09) -> float:
+    """Top of everything (but ``exclude``) within ``radius`` of the straight xy path."""
+    near = _points_near_segment(obstacle_points(ctx.scene, exclude=exclude), start_xy, end_xy, radius)
+    return float(near[:, 2].max()) if len(near) else table_height(ctx)
+
+
+def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None = None):
+    """Top-down grasp of ``obj`` and a short lift; returns True when it is held."""
+    scene = ctx.scene
+    plans = plan_grasps(scene, obj, ctx.eef_yaw(), robot_base_xy(ctx), support_z=support_z)
+    plan: GraspPlan = plans[min(attempt, len(plans) - 1)] if attempt < 2 else plans[0]
+    grasp = ctx.jitter(plan.position, 0.05)
+    grasp[2] = max(grasp[2], plan.position[2] - 0.002)  # never jitter into the support
+
+    # Hover so the open fingertips clear everything around the grasp, then go straight down.
+    local_top = clear_height(ctx, grasp[:2], grasp[:2], exclude=(), radius=0.07)
+    hover = grasp.copy()
+    hover[2] = max(grasp[2] + 0.06, local_top + FINGERTIP_BELOW_EEF + 0.03)
+    yield from _rise_if_low(ctx, hover, exclude=())
+    yield from ctx.move(hover, yaw=plan.yaw, gripper=GRIPPER_OPEN, pos_tol=0.012, yaw_tol=0.1, max_steps=70)
+    yield from ctx.move(grasp, yaw=plan.yaw, pos_tol=0.004, yaw_tol=0.06, max_steps=45, speed=0.6)
+    yield from ctx.close_gripper(steps=8)
+    start_z = scene.body_pos(obj)[2]
+    lift = ctx.eef_pos() + np.array([0.0, 0.0, 0.07])
+    yield from ctx.move(lift, pos_tol=0.015, max_steps=20, speed=0.7)
+    held = scene.is_grasping(obj) and scene.body_pos(obj)[2] > start_z + 0.02
+    if not held:
+        yield from ctx.open_gripper(steps=5)
+    return held
+
+
+def _rise_if_low(ctx: SkillContext, next_waypoint: np.ndarray, exclude: tuple[str, ...], hanging: float = 0.0):
+    """Before travelling sideways, go up to clear what lies between here and the next waypoint."""
+    here = ctx.eef_pos()
+    if np.linalg.norm(next_waypoint[:2] - here[:2]) < 0.03:
+        return
+    top = clear_height(ctx, here[:2], next_waypoint[:2], exclude=exclude, radius=0.06)
+    needed = max(top + FINGERTIP_BELOW_EEF + 0.02 + hanging, next_waypoint[2])
+    if here[2] < needed - 0.01:
+        yield from ctx.move([here[0], here[1], needed], pos_tol=0.015, max_steps=30)
+
+
+def carry_and_release(
+    ctx: SkillContext,
+    obj: str,
+    target_xy: np.ndarray,
+    release_bottom_z: float,
+    exclude_from_path: tuple[str, ...] = (),
+):
+    """Carry the held ``obj`` so its body lands over ``target_xy``, lower it, open, back off.
+
+    ``release_bottom_z``: height of the object's lowest point when the gripper opens.
+    """
+    scene = ctx.scene
+    own_ids = object_geom_ids(scene, obj)
+    eef = ctx.eef_pos()
+    body_offset = scene.body_pos(obj) - eef
+    hanging = eef[2] - sample_geom_points(scene, own_ids)[:, 2].min()
+    target_xy = ctx.jitter(np.append(target_xy, 0.0), 0.04)[:2]
+    goal_eef_xy = target_xy - body_offset[:2]
+
+    path_top = clear_height(ctx, eef[:2], goal_eef_xy, exclude=(obj,) + exclude_from_path, radius=0.09)
+    carry_z = max(path_top, release_bottom_z) + hanging + CARRY_MARGIN
+    carry_z = min(carry_z, table_height(ctx) + MAX_EEF_Z_ABOVE_TABLE)
+    yield from ctx.move([eef[0], eef[1], carry_z], pos_tol=0.015, max_steps=40)
+    yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], carry_z], pos_tol=0.012, max_steps=90)
+    # Re-aim with the offset measured now (the object may have slipped while carrying).
+    body_offset = scene.body_pos(obj) - ctx.eef_pos()
+    goal_eef_xy = target_xy - body_offset[:2]
+    yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], carry_z], pos_tol=0.006, max_steps=30, speed=0.6)
+    hanging = ctx.eef_pos()[2] - sample_geom_points(scene, own_ids)[:, 2].min()
+    release_z = release_bottom_z + hanging
+    yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], release_z], pos_tol=0.006, max_steps=50, speed=0.5)
+    yield from ctx.open_gripper(steps=6)
+    retreat = ctx.eef_pos() + np.array([0.0, 0.0, 0.08])
+    yield from ctx.move(retreat, gripper=GRIPPER_OPEN, pos_tol=0.02, max_steps=20, speed=0.6)
+
+
+def placement_target(ctx: SkillContext, target: str, inside: bool) -> tuple[np.ndarray, float, tuple[str, ...]]:
+    """(target xy for the object's body, release height of its bottom, names to ignore on the path).
+
+    ``target`` is an object (place on top of it) or a region site (on / in it).
+    """
+    scene = ctx.scene
+    if scene.is_site(target):
+        centre = scene.site_pos(target)
+        half = np.abs(scene.site_mat(target) @ np.asarray(scene.env.object_sites_dict[target].size))
+        if inside:
+            release = centre[2] - half[2] + 0.03
+        else:
+            release = centre[2] + half[2] + 0.012
+        parent = scene.site_parent(target)
+        return centre[:2], float(release), ((parent,) if parent else ())
+    extent = scene.object_extent(target)
+    return scene.body_pos(target)[:2], float(extent.upper[2] + 0.012), ()
+
+
+def pick_and_place(ctx: SkillContext, obj: str, target: str, inside: bool, attempt: int = 0):
+    """Pick ``obj`` and put it on / in ``target``. Returns False when the grasp failed."""
+    held = yield from pick(ctx, obj, attempt=attempt)
+    if not held:
+        return False
+    target_xy, release_z, ignore = placement_target(ctx, target, inside)
+    yield from carry_and_release(ctx, obj, target_xy, release_z, exclude_from_path=())
+    return True
