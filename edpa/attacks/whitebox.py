@@ -149,7 +149,11 @@ class WhiteBoxPatchAttack:
                         adv[camera] = apply_patch(images, patches[camera], corners, check=False)
                 value, terms = self.loss(adv, targets)
                 # Gradients for the patches only: the victim's parameters never accumulate .grad.
-                grads = torch.autograd.grad(value, params)
+                grads = torch.autograd.grad(value, params, allow_unused=True)
+                for camera, grad in zip(patches, grads):
+                    if grad is None:
+                        raise RuntimeError(f"the {self.NAME} loss does not depend on the {camera!r} frames; "
+                                           f"attack only the cameras the victim reads (cameras={self.cameras})")
                 for param, grad in zip(params, grads):
                     param.grad = grad
                 if self.grad_clip_l1 is not None:

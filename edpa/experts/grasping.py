@@ -152,8 +152,11 @@ def plan_grasps(
         score = collisions * 1.0 - min(clearance, 0.03) * 10.0 + preference
         candidates.append((score, plan))
 
-    # Across grasps at a few heights, sliced through the object's own cross-section there.
-    for depth in (0.04, 0.03, 0.02, 0.012):
+    # Across grasps at a few heights, sliced through the object's own cross-section there; only
+    # for objects narrow enough as a whole (a tilted bowl's top slice looks narrow, but is not).
+    _, full_width, _ = _min_width_direction(own[:, :2], n_angles=36)
+    depths = (0.04, 0.03, 0.02, 0.012) if full_width <= MAX_ACROSS_WIDTH + 0.006 else ()
+    for depth in depths:
         pad_z = max(top - depth, bottom + 0.011)
         slab = own[own[:, 2] >= pad_z - 0.008]
         yaw, width, centre = _min_width_direction(slab[:, :2])

@@ -6,6 +6,8 @@ the caller (:mod:`edpa.experts.expert`) with LIBERO's own predicate, which also 
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from edpa.experts.goals import ExpertGaveUp
@@ -19,6 +21,8 @@ from edpa.experts.grasping import (
 )
 from edpa.experts.motion import GRIPPER_CLOSE, GRIPPER_OPEN
 from edpa.experts.skills import SkillContext
+
+logger = logging.getLogger(__name__)
 
 MAX_EEF_Z_ABOVE_TABLE = 0.42  # the Panda reaches this comfortably over the LIBERO tables
 CARRY_MARGIN = 0.04  # clearance under a carried object
@@ -63,6 +67,8 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     scene = ctx.scene
     plans = plan_grasps(scene, obj, ctx.eef_yaw(), robot_base_xy(ctx), support_z=support_z)
     plan: GraspPlan = plans[min(attempt, len(plans) - 1)] if attempt < 2 else plans[0]
+    logger.debug("step %d pick %s attempt %d: %s grasp at %s yaw %.2f (collisions %d, clearance %.3f)",
+                 ctx.steps, obj, attempt, plan.kind, np.round(plan.position, 3), plan.yaw, plan.collisions, plan.clearance)
     grasp = ctx.jitter(plan.position, 0.05)
     grasp[2] = max(grasp[2], plan.position[2] - 0.002)  # never jitter into the support
 
@@ -72,12 +78,21 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     hover[2] = max(grasp[2] + 0.06, local_top + FINGERTIP_BELOW_EEF + 0.03)
     yield from _rise_if_low(ctx, hover, exclude=())
     yield from ctx.move(hover, yaw=plan.yaw, gripper=GRIPPER_OPEN, pos_tol=0.012, yaw_tol=0.1, max_steps=70)
+    # Re-plan from up here: objects may still have been settling (a bowl on a ramekin sinks
+    # ~1.5 cm after the warm-up) or been nudged on the way.
+    replanned = plan_grasps(scene, obj, ctx.eef_yaw(), robot_base_xy(ctx), support_z=support_z)
+    same_kind = [p for p in replanned if p.kind == plan.kind and abs(np.cos(p.yaw - plan.yaw)) > 0.9]
+    plan = same_kind[0] if same_kind and same_kind[0].collisions <= replanned[0].collisions else replanned[0]
+    grasp = plan.position + (grasp - plan.position) * 0.0 + ctx.jitter(np.zeros(3), 0.05) * [1, 1, 0]
+    hover_xy = np.array([grasp[0], grasp[1], ctx.eef_pos()[2]])
+    yield from ctx.move(hover_xy, yaw=plan.yaw, pos_tol=0.008, yaw_tol=0.08, max_steps=30)
     yield from ctx.move(grasp, yaw=plan.yaw, pos_tol=0.004, yaw_tol=0.06, max_steps=45, speed=0.6)
     yield from ctx.close_gripper(steps=8)
     start_z = scene.body_pos(obj)[2]
     lift = ctx.eef_pos() + np.array([0.0, 0.0, 0.07])
     yield from ctx.move(lift, pos_tol=0.015, max_steps=20, speed=0.7)
     held = scene.is_grasping(obj) and scene.body_pos(obj)[2] > start_z + 0.02
+    logger.debug("step %d pick %s: held=%s (opening %.3f)", ctx.steps, obj, held, scene.gripper_opening())
     if not held:
         yield from ctx.open_gripper(steps=5)
     return held
@@ -125,6 +140,7 @@ def carry_and_release(
     hanging = ctx.eef_pos()[2] - sample_geom_points(scene, own_ids)[:, 2].min()
     release_z = release_bottom_z + hanging
     yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], release_z], pos_tol=0.006, max_steps=50, speed=0.5)
+    logger.debug("step %d release %s at %s (target xy %s)", ctx.steps, obj, np.round(scene.body_pos(obj), 3), np.round(target_xy, 3))
     yield from ctx.open_gripper(steps=6)
     retreat = ctx.eef_pos() + np.array([0.0, 0.0, 0.08])
     yield from ctx.move(retreat, gripper=GRIPPER_OPEN, pos_tol=0.02, max_steps=20, speed=0.6)

@@ -131,17 +131,19 @@ class OpenVLAConfig(PolicyConfig):
     causal Llama; the 7 action dimensions predicted one after the other as tokens (one of `action_bins`
     uniform bins over the normalised [-1, 1] range each), the bins appended after the text vocabulary.
 
-    vision_backbone default "dinosiglip" and 2-layer GELU MLP projector, as OpenVLA's Prismatic encoder.
-    backbone_kv_heads default 4 = backbone_heads (plain multi-head attention, as Llama 2 7B).
+    vision_backbone default "dinov2" (the distinctive half of OpenVLA's fused DINOv2 + SigLIP encoder;
+    "dinosiglip" is the full fusion, ~40% slower to train at the default size), with OpenVLA's 2-layer GELU
+    MLP projector. backbone_kv_heads default 4 = backbone_heads (multi-head attention, as Llama 2 7B).
     Additional fields:
         action_bins: bins (= action tokens) per action dimension. Default 256.
         decode_with_kv_cache: greedy decoding of the 7 action tokens reuses a key/value cache (one prefix
-            pass, then one token per pass) instead of re-running the whole sequence 7 times. Default True.
+            pass, then one token per pass) instead of re-running the whole sequence 7 times; same actions,
+            measured ~1.9x faster at batch 1 and ~4.8x at batch 32 (default size, one CPU thread). Default True.
     """
 
     family: ClassVar[str] = "openvla"
 
-    vision_backbone: str = "dinosiglip"
+    vision_backbone: str = "dinov2"
     action_bins: int = 256
     decode_with_kv_cache: bool = True
 
@@ -163,7 +165,7 @@ class OpenVLAOFTConfig(PolicyConfig):
     that attend to the whole prefix and bidirectionally to each other (parallel decoding); an MLP head
     regresses the normalised action chunk with an L1 loss. The chunk is executed open-loop.
 
-    vision_backbone default "dinosiglip" (OFT keeps OpenVLA's encoder). Additional fields:
+    vision_backbone default "dinov2", as OpenVLAConfig (OFT keeps OpenVLA's encoder). Additional fields:
         chunk: actions predicted per inference (open-loop chunk length). Default 8 (OFT's LIBERO setting).
         action_query_tokens_per_step: query tokens per chunk step; the head reads them concatenated.
             OFT uses one per action dimension (7); default 1 keeps the sequence short on CPU.
@@ -172,7 +174,7 @@ class OpenVLAOFTConfig(PolicyConfig):
 
     family: ClassVar[str] = "openvla_oft"
 
-    vision_backbone: str = "dinosiglip"
+    vision_backbone: str = "dinov2"
     chunk: int = 8
     action_query_tokens_per_step: int = 1
     use_proprio: bool = True
@@ -192,7 +194,8 @@ class Pi0Config(PolicyConfig):
     layer, to the prefix keys/values (openpi's mixture of two transformers with a block-causal mask, computed
     through the prefix's key/value cache). Trained by flow matching; sampled by Euler integration.
 
-    backbone_kv_heads default 1 (multi-query attention, as Gemma 2B). Additional fields:
+    vision_backbone default "siglip" (PaliGemma's encoder); backbone_kv_heads default 1 (multi-query
+    attention, as Gemma 2B). Additional fields:
         chunk: action horizon. Default 8.
         expert_width: action expert hidden size. Default 64.
         expert_heads: action expert query heads; its head size and key/value heads equal the prefix's, since
@@ -206,7 +209,6 @@ class Pi0Config(PolicyConfig):
     family: ClassVar[str] = "pi0"
 
     backbone_kv_heads: int = 1
-    backbone_mlp_width: int = 256
     chunk: int = 8
     expert_width: int = 64
     expert_heads: int = 2

@@ -5,7 +5,7 @@ test directories' conftest modules.)
 
 The fake victim is ViT-ish: an 8x8 patchify conv, learned position embeddings and one self-attention
 layer (so patch tokens interact, as in a real encoder), a linear projector; ``embed_text`` is an
-``nn.Embedding`` over character codes with padding; an OpenVLA-like action head gives ``[B, 7, 256]``
+``nn.Embedding`` over character codes with padding; an OpenVLA-like action head gives unimodal ``[B, 7, 256]``
 logits, and a continuous head gives normalised action chunks.
 """
 
@@ -61,11 +61,10 @@ class FakeVictim(nn.Module):
         self.vision_encoder = TinyEncoder(image_size, width)
         self.vision_projector = nn.Linear(width, dim)
         self.token_embedding = nn.Embedding(128, dim, padding_idx=0)
-        self.action_head = nn.Linear(2 * dim, 7 * 256)
-        self.continuous_head = nn.Linear(2 * dim, chunk * 7)
+        # The heads see a max over image tokens: position invariant, and a small patch can move it.
+        self.action_head = nn.Linear(len(self.cameras) * dim + dim, 7)
+        self.continuous_head = nn.Linear(len(self.cameras) * dim + dim, chunk * 7)
         _init_(self, torch.Generator().manual_seed(seed))
-        with torch.no_grad():
-            self.action_head.weight.mul_(4.0)  # peaked, not flat, bin distributions
         self.register_buffer("bin_centers", torch.linspace(-1.0, 1.0, 256))
         self.eval()
 
@@ -84,13 +83,15 @@ class FakeVictim(nn.Module):
 
     # the full-model parts UADA/UPA use
     def _features(self, batch) -> torch.Tensor:
-        image = torch.cat([self.embed_images(batch[c]).mean(1) for c in self.cameras[:1]], dim=-1)
+        image = torch.cat([self.embed_images(batch[c]).amax(dim=1) for c in self.cameras], dim=-1)
         text, mask = self.embed_text(batch["instruction"])
         text = (text * mask.unsqueeze(-1)).sum(1) / mask.sum(1, keepdim=True)
         return torch.cat([image, text], dim=-1)
 
     def action_token_logits(self, batch) -> torch.Tensor:
-        return self.action_head(self._features(batch)).view(-1, 7, 256)
+        # Unimodal over the bins around a predicted normalised action, as a trained VLA's token head is.
+        mean = torch.tanh(self.action_head(self._features(batch)))  # [B, 7]
+        return -40.0 * (self.bin_centers.view(1, 1, -1) - mean.unsqueeze(-1)) ** 2
 
     def normalize_actions(self, raw: torch.Tensor) -> torch.Tensor:
         return raw.clamp(-1.0, 1.0)
@@ -124,7 +125,10 @@ class FramePool:
         self.cameras, self.batch_size = tuple(cameras), batch_size
         self.frames = {c: smooth_frames(count, size, g) for c in self.cameras}
         self.instructions = [INSTRUCTIONS[i % len(INSTRUCTIONS)] for i in range(count)]
-        self.actions = torch.rand(count, chunk, 7, generator=g) * 2.0 - 1.0
+        # Each action dimension keeps one sign across the pool (as a task's motion does), so "the opposite
+        # extreme" is the same for most frames and a universal patch can reach it.
+        signs = torch.where(torch.arange(7) % 2 == 0, 1.0, -1.0)
+        self.actions = signs * (0.1 + 0.8 * torch.rand(count, chunk, 7, generator=g))
         self.proprio = torch.rand(count, 8, generator=g)
 
     def batch(self, index: torch.Tensor) -> dict:

@@ -1,0 +1,161 @@
+"""Typed, locked configuration for `params.yaml`.
+
+Each section is a frozen dataclass; loading rejects unknown keys (a typo never silently falls back to a
+default), wrong types and out-of-range values, with one message naming the key and what is allowed
+(robomimic's locked configs are the model).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class ParamsError(ValueError):
+    """A params file that does not match the schema. The message names the key."""
+
+
+def _type_name(tp: Any) -> str:
+    return getattr(tp, "__name__", str(tp))
+
+
+def _coerce(value: Any, tp: Any, where: str) -> Any:
+    origin = typing.get_origin(tp)
+    if dataclasses.is_dataclass(tp):
+        if not isinstance(value, dict):
+            raise ParamsError(f"{where}: expected a mapping with keys {_field_names(tp)}, got {value!r}")
+        return from_dict(tp, value, where)
+    if origin in (list, tuple):
+        (item_type, *_) = typing.get_args(tp)
+        if not isinstance(value, list):
+            raise ParamsError(f"{where}: expected a list of {_type_name(item_type)}, got {value!r}")
+        items = [_coerce(v, item_type, f"{where}[{i}]") for i, v in enumerate(value)]
+        return tuple(items) if origin is tuple else items
+    if origin in (typing.Union, types.UnionType):
+        args = typing.get_args(tp)
+        if value is None and type(None) in args:
+            return None
+        (inner,) = [a for a in args if a is not type(None)]
+        return _coerce(value, inner, where)
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ParamsError(f"{where}: expected a number, got {value!r}")
+        return float(value)
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ParamsError(f"{where}: expected an integer, got {value!r}")
+        return value
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ParamsError(f"{where}: expected true or false, got {value!r}")
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise ParamsError(f"{where}: expected a string, got {value!r}")
+        return value
+    raise TypeError(f"unsupported params type {tp!r} at {where}")
+
+
+def _field_names(cls) -> list[str]:
+    return [f.name for f in dataclasses.fields(cls)]
+
+
+def from_dict(cls, data: dict, where: str = ""):
+    """Build dataclass `cls` from `data`, refusing unknown keys and ill-typed values."""
+    hints = typing.get_type_hints(cls)
+    names = _field_names(cls)
+    unknown = [k for k in data if k not in names]
+    if unknown:
+        key = f"{where}.{unknown[0]}" if where else unknown[0]
+        raise ParamsError(f"{key}: unknown key; allowed keys here: {', '.join(names)}")
+    kwargs = {k: _coerce(v, hints[k], f"{where}.{k}" if where else k) for k, v in data.items()}
+    try:
+        return cls(**kwargs)
+    except ParamsError as error:
+        raise ParamsError(f"{where}.{error}" if where else str(error)) from None
+
+
+def _check(condition: bool, key: str, message: str) -> None:
+    if not condition:
+        raise ParamsError(f"{key}: {message}")
+
+
+# ---------------------------------------------------------------------------------------------------
+# Sections
+
+
+@dataclass(frozen=True)
+class RenderParams:
+    """Offscreen renderer switches. LIBERO's default is all true; off = faster (see env_throughput)."""
+
+    multisampling: bool = False
+    reflections: bool = False
+    shadows: bool = True
+    skybox: bool = True
+
+
+@dataclass(frozen=True)
+class EnvParams:
+    image_size: int = 128  # square camera resolution every policy consumes
+    render: RenderParams = field(default_factory=RenderParams)
+
+    def __post_init__(self):
+        _check(16 <= self.image_size <= 640, "image_size", f"must be in [16, 640], got {self.image_size}")
+
+
+@dataclass(frozen=True)
+class CollectParams:
+    demos_per_task: int = 30  # successful demonstrations kept per task
+    max_attempts_per_task: int = 60  # attempts (new seeded placements) before giving up on a task
+    noise_scale: float = 0.05  # seeded noise on the expert's actions and waypoints
+    seed: int = 0  # attempt k of task t uses placement seed seed * 1_000_000 + t * 10_000 + k
+    workers: int = 2  # simulator processes (one simulator each, one llvmpipe thread each)
+    oracle_inits: int = 50  # fixed evaluation init states on which the expert's success is measured
+
+    def __post_init__(self):
+        _check(self.demos_per_task >= 1, "demos_per_task", f"must be >= 1, got {self.demos_per_task}")
+        _check(
+            self.max_attempts_per_task >= self.demos_per_task,
+            "max_attempts_per_task",
+            f"must be >= demos_per_task ({self.demos_per_task}), got {self.max_attempts_per_task}",
+        )
+        _check(0.0 <= self.noise_scale <= 0.5, "noise_scale", f"must be in [0, 0.5], got {self.noise_scale}")
+        _check(self.workers >= 1, "workers", f"must be >= 1, got {self.workers}")
+        _check(0 <= self.oracle_inits <= 50, "oracle_inits", f"must be in [0, 50], got {self.oracle_inits}")
+
+
+@dataclass(frozen=True)
+class Params:
+    suites: list[str] = field(default_factory=lambda: ["spatial", "object", "goal", "long"])
+    tasks: list[int] = field(default_factory=lambda: [0, 1, 2])  # task indices used in every suite, everywhere
+    env: EnvParams = field(default_factory=EnvParams)
+    collect: CollectParams = field(default_factory=CollectParams)
+
+    def __post_init__(self):
+        from edpa.envs.suites import SUITES
+
+        for suite in self.suites:
+            _check(suite in SUITES, "suites", f"unknown suite {suite!r}; allowed: {', '.join(SUITES)}")
+        _check(len(self.tasks) > 0 and len(set(self.tasks)) == len(self.tasks), "tasks",
+               f"must be a non-empty list of distinct task indices, got {self.tasks}")
+        for task in self.tasks:
+            _check(0 <= task < 10, "tasks", f"task index {task} outside 0..9 (the 10-task suites)")
+
+
+def load_params(path: str | Path = "params.yaml") -> Params:
+    path = Path(path)
+    if not path.is_file():
+        raise ParamsError(f"{path}: params file not found")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as error:
+        raise ParamsError(f"{path}: not valid YAML ({error})") from None
+    if not isinstance(data, dict):
+        raise ParamsError(f"{path}: expected a mapping of sections, got {type(data).__name__}")
+    return from_dict(Params, data)

@@ -1,0 +1,206 @@
+"""Interface, training, and persistence tests of the three victim families at tiny size."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+import torch
+
+from edpa.models import FAMILIES, OpenVLAPolicy, Pi0Policy, VLAPolicy, load_policy, make_model, train_policy
+
+from model_test_utils import INSTRUCTIONS, TINY_CONFIGS, make_batch, make_stats
+
+
+def tiny(family: str, **overrides) -> VLAPolicy:
+    model = make_model(family, {**TINY_CONFIGS[family], **overrides})
+    model.set_action_stats(*make_stats())
+    return model.eval()
+
+
+def predict(model: VLAPolicy, observation: dict) -> torch.Tensor:
+    # pi0 samples from noise: fix it so predictions can be compared.
+    if isinstance(model, Pi0Policy):
+        return model.predict_action(observation, generator=torch.Generator().manual_seed(0))
+    return model.predict_action(observation)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_embeddings_have_the_contract_shapes(family, batch):
+    model = tiny(family)
+    assert model.cameras == (("agentview",) if family == "openvla" else ("agentview", "wrist"))
+    assert model.image_size == 32
+    images = batch["agentview"].clone().requires_grad_(True)
+    image_embeddings = model.embed_images(images)
+    assert image_embeddings.shape == (4, 16, 32)  # (32 / 8)^2 patches, width 32
+    assert torch.equal(image_embeddings, model.vision_projector(model.vision_encoder(images)))
+    image_embeddings.square().sum().backward()
+    assert images.grad is not None and images.grad.abs().sum() > 0
+
+    text_embeddings, mask = model.embed_text(batch["instruction"])
+    lengths = [len(model.tokenizer(text)["input_ids"]) for text in batch["instruction"]]
+    assert text_embeddings.shape == (4, max(lengths), 32)
+    assert mask.dtype == torch.bool and mask.sum(dim=1).tolist() == lengths
+    ids, _ = model.tokenize(batch["instruction"])
+    assert torch.equal(text_embeddings, model.input_embeddings()(ids))
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_encoder_swap_changes_embeddings_and_round_trips(family, batch):
+    model = tiny(family)
+    original = model.encoder_state_dict()
+    before = model.embed_images(batch["agentview"])
+    perturbed = {name: value + 0.1 * torch.randn_like(value) if value.is_floating_point() else value
+                 for name, value in original.items()}
+    model.load_encoder_state_dict(perturbed)
+    assert not torch.allclose(model.embed_images(batch["agentview"]), before)
+    model.load_encoder_state_dict(original)
+    assert torch.equal(model.embed_images(batch["agentview"]), before)
+    with pytest.raises(RuntimeError):
+        model.load_encoder_state_dict({"not_a_weight": torch.zeros(1)})
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_predict_action_returns_raw_actions_in_range(family, batch):
+    model = tiny(family)
+    actions = predict(model, batch)
+    chunk = 1 if family == "openvla" else 4
+    assert actions.shape == (4, chunk, 7) and actions.dtype == torch.float32 and not actions.requires_grad
+    stats = model.action_stats
+    low, high = torch.tensor(stats.q01), torch.tensor(stats.q99)
+    # Un-normalisation maps the model's [-1, 1] onto [q01, q99]; the gripper stays in [-1, 1].
+    assert (actions[..., :6] >= low[:6] - 1e-4).all() and (actions[..., :6] <= high[:6] + 1e-4).all()
+    assert (actions[..., 6].abs() <= 1 + 1e-6).all()
+    assert torch.equal(predict(model, batch), actions)  # deterministic
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_padding_does_not_change_a_prediction(family):
+    model = tiny(family)
+    padded = make_batch(batch_size=2)
+    padded["instruction"] = [INSTRUCTIONS[2], INSTRUCTIONS[0]]  # sample 0 is padded to the long one
+    unpadded = {**padded, "instruction": [INSTRUCTIONS[2], INSTRUCTIONS[3]]}  # sample 0 is the longest
+    # Same batch size in both, so pi0 draws the same noise for sample 0.
+    assert torch.allclose(predict(model, padded)[0], predict(model, unpadded)[0], atol=1e-5)
+    assert not torch.allclose(predict(model, padded)[1], predict(model, unpadded)[1], atol=1e-5)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_bad_inputs_get_clear_errors(family, batch):
+    model = make_model(family, TINY_CONFIGS[family])
+    with pytest.raises(RuntimeError, match="set_action_stats"):
+        model.predict_action(batch)
+    model.set_action_stats(*make_stats())
+    without_camera = {key: value for key, value in batch.items() if key != model.cameras[-1]}
+    with pytest.raises(KeyError, match=model.cameras[-1]):
+        model.predict_action(without_camera)
+    with pytest.raises(ValueError, match=r"\[B, 3, 32, 32\]"):
+        model.embed_images(torch.rand(2, 3, 64, 64))
+    with pytest.raises(TypeError, match="list of strings"):
+        model.predict_action({**batch, "instruction": "open the drawer"})
+    with pytest.raises(ValueError, match="batch sizes disagree"):
+        model.predict_action({**batch, "instruction": batch["instruction"][:2]})
+    with pytest.raises(ValueError, match="action_is_pad"):
+        model.loss({**batch, "action_is_pad": torch.zeros(4, 4)})
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_text_to_image_attention(family, batch):
+    model = tiny(family)
+    attention = model.text_to_image_attention(batch, layers=(0, -1))
+    _, mask = model.embed_text(batch["instruction"])
+    assert attention.shape == (2, 4, mask.shape[1], 16)
+    assert (attention >= 0).all() and (attention.sum(dim=-1) <= 1 + 1e-5).all()
+    assert (attention[:, ~mask] == 0).all() and (attention[:, mask].sum(dim=-1) > 0).all()
+    with pytest.raises(IndexError, match="layer 5"):
+        model.text_to_image_attention(batch, layers=(5,))
+    if family != "openvla":
+        assert not torch.equal(model.text_to_image_attention(batch, camera="wrist"), attention)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_a_few_steps_overfit_a_tiny_batch(family):
+    model = make_model(family, TINY_CONFIGS[family])
+    model.set_action_stats(*make_stats())
+    batch = make_batch(batch_size=4)
+    with torch.no_grad():
+        model.eval()
+        torch.manual_seed(0)
+        before = model.loss(batch).item()
+    history = train_policy(model, itertools.repeat(batch), steps=60, lr=3e-3, warmup_steps=5, log_every=20,
+                           seed=0, progress=False, augment=False)
+    assert [record["step"] for record in history] == [20, 40, 60]
+    assert all(record["samples_per_s"] > 0 for record in history)
+    with torch.no_grad():
+        torch.manual_seed(1)
+        after = model.loss(batch).item()
+    assert after < 0.5 * before, (before, after)
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_save_load_round_trip(family, batch, tmp_path):
+    model = tiny(family)
+    model.save(tmp_path / "policy")
+    reloaded = load_policy(tmp_path / "policy")
+    assert type(reloaded) is type(model) and reloaded.config == model.config
+    assert reloaded.action_stats == model.action_stats and reloaded.proprio_stats == model.proprio_stats
+    assert torch.equal(predict(reloaded, batch), predict(model, batch))
+    for name, value in model.state_dict().items():
+        assert torch.equal(reloaded.state_dict()[name], value), name
+    other = OpenVLAPolicy if family != "openvla" else Pi0Policy
+    with pytest.raises(ValueError, match=f"holds a {family} policy"):
+        other.load(tmp_path / "policy")
+
+
+def test_openvla_action_token_interface(batch):
+    model = tiny("openvla")
+    images = batch["agentview"].clone().requires_grad_(True)
+    logits = model.action_token_logits({**batch, "agentview": images})
+    assert logits.shape == (4, 7, 256)
+    logits.logsumexp(dim=-1).sum().backward()
+    assert images.grad.abs().sum() > 0
+    bins = model.action_to_bins(batch["actions"][:, 0])
+    assert bins.shape == (4, 7) and bins.dtype == torch.long
+    assert model.bin_centers.shape == (256,) and model.bin_centers.abs().max() < 1
+    # Bin centres un-normalise to within one bin of the raw action (gripper stays raw).
+    recovered = model.unnormalize_actions(model.bin_centers[bins])
+    clipped = model.unnormalize_actions(model.normalize_actions(batch["actions"][:, 0]))
+    width = (torch.tensor(model.action_stats.q99) - torch.tensor(model.action_stats.q01)) / 256
+    assert ((recovered - clipped)[:, :6].abs() <= width[:6] / 2 + 1e-5).all()
+    # The loss is the cross-entropy of exactly these logits at the target bins.
+    loss = torch.nn.functional.cross_entropy(
+        model._teacher_forced_logits(batch, bins + model.action_token_offset, False).flatten(0, 1),
+        (bins + model.action_token_offset).flatten())
+    assert torch.allclose(model.loss(batch), loss)
+
+
+def test_openvla_kv_cache_decoding_matches_full_passes(batch):
+    cached = tiny("openvla", decode_with_kv_cache=True)
+    plain = tiny("openvla", decode_with_kv_cache=False)
+    assert torch.equal(cached.predict_action_bins(batch), plain.predict_action_bins(batch))
+    # The greedy first bin is the arg-max of the teacher-forced logits at the first position.
+    first = cached.action_token_logits(batch)[:, 0].argmax(dim=-1)
+    assert torch.equal(cached.predict_action_bins(batch)[:, 0], first)
+
+
+@pytest.mark.parametrize("family", ["openvla_oft", "pi0"])
+def test_continuous_chunk_is_differentiable_wrt_images(family, batch):
+    model = tiny(family)
+    images = batch["wrist"].clone().requires_grad_(True)
+    chunk = model.predict_normalized_action_chunk({**batch, "wrist": images})
+    assert chunk.shape == (4, 4, 7)
+    chunk.square().sum().backward()
+    assert images.grad.abs().sum() > 0
+    assert torch.equal(model.predict_normalized_action_chunk(batch), model.predict_normalized_action_chunk(batch))
+
+
+def test_pi0_expert_reads_the_prefix_and_trains_it(batch):
+    model = tiny("pi0")
+    changed = {**batch, "instruction": list(reversed(batch["instruction"]))}
+    assert not torch.allclose(model.predict_normalized_action_chunk(batch),
+                              model.predict_normalized_action_chunk(changed))
+    torch.manual_seed(0)
+    model.loss(batch).backward()
+    # The prefix reaches the loss only through the key/value cache the expert attends to.
+    for name in ("layers.0.self_attn.k_proj.weight", "layers.1.self_attn.v_proj.weight"):
+        assert model.backbone.get_parameter(name).grad.abs().sum() > 0, name
