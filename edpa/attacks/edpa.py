@@ -37,6 +37,7 @@ from edpa.attacks.patch import DEFAULT_AREA_FRACTION, apply_patch, patch_side, r
 __all__ = [
     "patch_contrastive_loss",
     "alignment_loss",
+    "check_text_embeddings",
     "ema_decay",
     "EMANormalizer",
     "sign_ascent_step",
@@ -64,7 +65,9 @@ def _check_embeddings(clean: torch.Tensor, adv: torch.Tensor) -> None:
         raise ValueError(f"clean {tuple(clean.shape)} and adv {tuple(adv.shape)} embeddings differ in shape")
 
 
-def _check_text(clean: torch.Tensor, text: torch.Tensor, text_mask: torch.Tensor) -> None:
+def check_text_embeddings(clean: torch.Tensor, text: torch.Tensor, text_mask: torch.Tensor) -> None:
+    """Raise ValueError unless text ``[B, M, d]`` and its bool mask ``[B, M]`` fit patch embeddings
+    ``[B, N, d]`` and every sample has at least one valid token."""
     if text.dim() != 3 or text.shape[0] != clean.shape[0] or text.shape[2] != clean.shape[2]:
         raise ValueError(
             f"text embeddings must be [B, M, d] matching patch embeddings {tuple(clean.shape)}, "
@@ -139,7 +142,7 @@ def alignment_loss(
         scalar tensor (float32).
     """
     _check_embeddings(clean, adv)
-    _check_text(clean, text, text_mask)
+    check_text_embeddings(clean, text, text_mask)
     return _alignment(clean, adv, text, text_mask)
 
 
@@ -443,7 +446,7 @@ class EDPA:
                     _check_text_embedding(text, text_mask, self.batch_size, clean.shape[-1])
                 text_on = text.to(self.device, torch.float32)
                 mask_on = text_mask.to(self.device, torch.bool)
-                _check_text(clean, text_on, mask_on)
+                check_text_embeddings(clean, text_on, mask_on)
                 patches[camera], records = edpa_inner_steps(
                     patches[camera], images, clean.float(), text_on, mask_on, self.embed_images,
                     objectives[camera], self.step_size, self.inner_steps, attack_rng,

@@ -41,6 +41,8 @@ __all__ = [
     "save_patches",
     "load_patches",
     "patch_png_path",
+    "safetensors_problem",
+    "atomic_write",
 ]
 
 # The paper's (and Wang et al.'s) 50x50 patch on a 224x224 frame. 2500 / 50176 = 0.0498, but the side is
@@ -232,7 +234,7 @@ def patch_png_path(path: str | os.PathLike, camera: str) -> Path:
     return path.with_name(f"{path.stem}.{camera}.png")
 
 
-def _atomic_write(target: Path, write) -> None:
+def atomic_write(target: Path, write) -> None:
     """Write via a temp file in the same directory, then ``os.replace``: readers never see half a file."""
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
@@ -287,19 +289,23 @@ def save_patches(
             raise PatchFileError(str(error)) from None
         tensors[camera] = patch.detach().to("cpu", torch.float32).contiguous().clone()
 
-    _atomic_write(path, lambda tmp: save_file(tensors, tmp, metadata=metadata))
+    atomic_write(path, lambda tmp: save_file(tensors, tmp, metadata=metadata))
     written = [path]
     if png:
         for camera, patch in tensors.items():
             pixels = (patch.permute(1, 2, 0) * 255.0).round().to(torch.uint8).numpy()
             target = patch_png_path(path, camera)
-            _atomic_write(target, lambda tmp, px=pixels: Image.fromarray(px, mode="RGB").save(tmp, format="PNG"))
+            atomic_write(target, lambda tmp, px=pixels: Image.fromarray(px, mode="RGB").save(tmp, format="PNG"))
             written.append(target)
     return written
 
 
-def _looks_like_safetensors(path: Path) -> str | None:
-    """None if the file starts like safetensors (u64 header length, then a JSON object), else why not."""
+def safetensors_problem(path: str | os.PathLike) -> str | None:
+    """None if the file starts like safetensors (u64 header length, then a JSON object), else why not.
+
+    Reads 9 bytes; never unpickles. Shared with the encoder files of :mod:`edpa.defense`.
+    """
+    path = Path(path)
     size = path.stat().st_size
     with open(path, "rb") as handle:
         head = handle.read(9)
@@ -328,7 +334,7 @@ def load_patches(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict
     path = Path(path)
     if not path.is_file():
         raise PatchFileError(f"patch file {path} does not exist")
-    reason = _looks_like_safetensors(path)
+    reason = safetensors_problem(path)
     if reason is not None:
         raise PatchFileError(f"refusing to load {path}: not a safetensors patch file ({reason})")
     try:

@@ -83,7 +83,9 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     replanned = plan_grasps(scene, obj, ctx.eef_yaw(), robot_base_xy(ctx), support_z=support_z)
     same_kind = [p for p in replanned if p.kind == plan.kind and abs(np.cos(p.yaw - plan.yaw)) > 0.9]
     plan = same_kind[0] if same_kind and same_kind[0].collisions <= replanned[0].collisions else replanned[0]
-    grasp = plan.position + (grasp - plan.position) * 0.0 + ctx.jitter(np.zeros(3), 0.05) * [1, 1, 0]
+    grasp = plan.position + ctx.jitter(np.zeros(3), 0.05) * [1.0, 1.0, 0.0]
+    logger.debug("step %d re-planned: %s grasp at %s yaw %.2f (collisions %d, clearance %.3f)",
+                 ctx.steps, plan.kind, np.round(plan.position, 3), plan.yaw, plan.collisions, plan.clearance)
     hover_xy = np.array([grasp[0], grasp[1], ctx.eef_pos()[2]])
     yield from ctx.move(hover_xy, yaw=plan.yaw, pos_tol=0.008, yaw_tol=0.08, max_steps=30)
     yield from ctx.move(grasp, yaw=plan.yaw, pos_tol=0.004, yaw_tol=0.06, max_steps=45, speed=0.6)

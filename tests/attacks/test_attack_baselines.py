@@ -250,3 +250,10 @@ def test_whitebox_two_cameras(two_camera_victim):
     result = UPA(two_camera_victim, iterations=2, inner_steps=2, batch_size=4, progress=False).generate(pool)
     assert set(result.patches) == {"agentview", "wrist"}
     assert result.metadata["cameras"] == "agentview,wrist"
+
+
+def test_whitebox_names_a_camera_the_victim_does_not_read(victim):
+    pool = FramePool(cameras=("agentview", "wrist"), batch_size=4)
+    attack = UPA(victim, cameras=("agentview", "wrist"), iterations=1, inner_steps=1, batch_size=4, progress=False)
+    with pytest.raises(RuntimeError, match="does not depend on the 'wrist' frames"):
+        attack.generate(pool)

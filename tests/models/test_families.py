@@ -74,6 +74,13 @@ def test_predict_action_returns_raw_actions_in_range(family, batch):
     assert torch.equal(predict(model, batch), actions)  # deterministic
 
 
+def continuous_output(model: VLAPolicy, batch: dict) -> torch.Tensor:
+    """A differentiable, deterministic output per sample (decoded bins of an untrained model are too coarse)."""
+    if isinstance(model, OpenVLAPolicy):
+        return model.action_token_logits(batch)
+    return model.predict_normalized_action_chunk(batch)
+
+
 @pytest.mark.parametrize("family", FAMILIES)
 def test_padding_does_not_change_a_prediction(family):
     model = tiny(family)
@@ -82,7 +89,10 @@ def test_padding_does_not_change_a_prediction(family):
     unpadded = {**padded, "instruction": [INSTRUCTIONS[2], INSTRUCTIONS[3]]}  # sample 0 is the longest
     # Same batch size in both, so pi0 draws the same noise for sample 0.
     assert torch.allclose(predict(model, padded)[0], predict(model, unpadded)[0], atol=1e-5)
-    assert not torch.allclose(predict(model, padded)[1], predict(model, unpadded)[1], atol=1e-5)
+    with torch.no_grad():
+        padded_output, unpadded_output = continuous_output(model, padded), continuous_output(model, unpadded)
+    assert torch.allclose(padded_output[0], unpadded_output[0], atol=1e-5)
+    assert not torch.allclose(padded_output[1], unpadded_output[1], atol=1e-3)  # the instruction matters
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -118,22 +128,27 @@ def test_text_to_image_attention(family, batch):
         assert not torch.equal(model.text_to_image_attention(batch, camera="wrist"), attention)
 
 
+def mean_loss(model: VLAPolicy, batch: dict, seeds=range(4)) -> float:
+    """Loss averaged over fixed seeds (pi0's loss draws noise and times)."""
+    losses = []
+    with torch.no_grad():
+        for seed in seeds:
+            torch.manual_seed(seed)
+            losses.append(model.loss(batch).item())
+    return sum(losses) / len(losses)
+
+
 @pytest.mark.parametrize("family", FAMILIES)
 def test_a_few_steps_overfit_a_tiny_batch(family):
     model = make_model(family, TINY_CONFIGS[family])
     model.set_action_stats(*make_stats())
     batch = make_batch(batch_size=4)
-    with torch.no_grad():
-        model.eval()
-        torch.manual_seed(0)
-        before = model.loss(batch).item()
+    before = mean_loss(model.eval(), batch)
     history = train_policy(model, itertools.repeat(batch), steps=60, lr=3e-3, warmup_steps=5, log_every=20,
                            seed=0, progress=False, augment=False)
     assert [record["step"] for record in history] == [20, 40, 60]
-    assert all(record["samples_per_s"] > 0 for record in history)
-    with torch.no_grad():
-        torch.manual_seed(1)
-        after = model.loss(batch).item()
+    assert all(record["samples_per_s"] > 0 and record["lr"] >= 0 for record in history)
+    after = mean_loss(model, batch)
     assert after < 0.5 * before, (before, after)
 
 

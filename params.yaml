@@ -1,0 +1,22 @@
+# Default profile: what `dvc repro` runs on a 2-core CPU machine. params/paper.yaml: the paper's protocol.
+# Every key is checked on load (edpa/config.py): an unknown key, a wrong type or a value out of range
+# stops the stage with one line naming the key.
+
+suites: [spatial, object, goal, long]   # LIBERO-Spatial, -Object, -Goal, -Long (= libero_10)
+tasks: [0, 1, 2]                        # task indices used in every suite and every later stage
+
+env:
+  image_size: 128          # square camera frames, both cameras
+  render:                  # LIBERO default is all true; see benchmarks/env_throughput.py
+    multisampling: false
+    reflections: false
+    shadows: true
+    skybox: true
+
+collect:
+  demos_per_task: 20       # successful demos kept per task (new seeded placements, never the eval states)
+  max_attempts_per_task: 40
+  noise_scale: 0.05        # seeded noise on the expert's actions / waypoints
+  seed: 0
+  workers: 2               # one simulator per process
+  oracle_inits: 50         # fixed init states on which the expert's own success is measured (no rendering)

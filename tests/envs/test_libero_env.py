@@ -1,0 +1,61 @@
+import numpy as np
+import pytest
+
+from edpa.envs import LiberoEnv, RenderSettings, to_policy_frame
+from edpa.envs.libero_env import UnknownCameraError, proprio_from_raw, quat_xyzw_to_axis_angle
+
+
+def test_policy_frame_is_rotated_180_degrees():
+    frame = np.arange(2 * 3 * 3, dtype=np.uint8).reshape(2, 3, 3)
+    rotated = to_policy_frame(frame)
+    assert rotated[0, 0].tolist() == frame[1, 2].tolist()
+    assert rotated[1, 2].tolist() == frame[0, 0].tolist()
+    np.testing.assert_array_equal(to_policy_frame(rotated), frame)
+
+
+def test_axis_angle_of_known_rotations():
+    np.testing.assert_allclose(quat_xyzw_to_axis_angle([0, 0, 0, 1]), [0, 0, 0])
+    half = np.sqrt(0.5)
+    np.testing.assert_allclose(quat_xyzw_to_axis_angle([0, 0, half, half]), [0, 0, np.pi / 2], atol=1e-9)
+    np.testing.assert_allclose(quat_xyzw_to_axis_angle([1, 0, 0, 0]), [np.pi, 0, 0], atol=1e-9)
+
+
+def test_proprio_layout():
+    raw = {"robot0_eef_pos": np.array([1.0, 2.0, 3.0]), "robot0_eef_quat": np.array([0, 0, 0, 1.0]),
+           "robot0_gripper_qpos": np.array([0.04, -0.04])}
+    np.testing.assert_allclose(proprio_from_raw(raw), [1, 2, 3, 0, 0, 0, 0.04, -0.04], rtol=1e-6)
+
+
+def test_unknown_camera_is_rejected_before_building_a_simulator():
+    with pytest.raises(UnknownCameraError, match="allowed: \\['agentview', 'wrist'\\]"):
+        LiberoEnv(("spatial", 0), cameras=("frontview",))
+
+
+@pytest.mark.slow
+def test_wrapper_observations_render_on_demand():
+    env = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview", "wrist"))
+    obs = env.reset(init_state_index=0)
+    assert obs.images["agentview"].shape == (64, 64, 3) and obs.images["agentview"].dtype == np.uint8
+    np.testing.assert_array_equal(obs.images["wrist"], obs.frames["wrist"][::-1, ::-1])
+    assert obs.proprio.shape == (8,) and obs.instruction.startswith("pick up the black bowl")
+    # Not asked for: not rendered.
+    obs, done = env.step(np.zeros(7), render=False)
+    assert obs.images == {} and done is False
+    obs, _ = env.step(np.zeros(7), render=("agentview",))
+    assert set(obs.images) == {"agentview"}
+    # Fixed init states are deterministic.
+    again = env.reset(init_state_index=0)
+    first = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview",)).reset(init_state_index=0)
+    np.testing.assert_array_equal(first.images["agentview"], again.images["agentview"])
+    np.testing.assert_allclose(first.proprio, again.proprio)
+    env.close()
+
+
+@pytest.mark.slow
+def test_fast_render_settings_change_pixels_little():
+    fast = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview",))
+    default = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview",),
+                        render_settings=RenderSettings.libero_default())
+    a = fast.reset(init_state_index=3).frames["agentview"].astype(int)
+    b = default.reset(init_state_index=3).frames["agentview"].astype(int)
+    assert 0 < np.abs(a - b).mean() < 8

@@ -1,0 +1,40 @@
+import pytest
+
+from edpa.config import Params, ParamsError, from_dict, load_params
+
+
+def test_default_params_file_loads():
+    params = load_params("params.yaml")
+    assert params.suites == ["spatial", "object", "goal", "long"]
+    assert params.collect.workers == 2
+
+
+def test_paper_profile_loads():
+    assert load_params("params/paper.yaml").tasks == list(range(10))
+
+
+@pytest.mark.parametrize(
+    "data, message",
+    [
+        ({"colect": {}}, "colect: unknown key; allowed keys here: suites, tasks, env, collect"),
+        ({"collect": {"demos_per_tsk": 3}}, "collect.demos_per_tsk: unknown key"),
+        ({"collect": {"demos_per_task": "many"}}, "collect.demos_per_task: expected an integer, got 'many'"),
+        ({"env": {"render": {"shadows": "yes"}}}, "env.render.shadows: expected true or false"),
+        ({"env": {"image_size": 8}}, "env.image_size: must be in \\[16, 640\\]"),
+        ({"suites": ["spatial", "kitchen"]}, "suites: unknown suite 'kitchen'; allowed: spatial, object"),
+        ({"collect": {"noise_scale": 2.0}}, "collect.noise_scale: must be in \\[0, 0.5\\]"),
+        ({"tasks": [0, 0]}, "tasks: must be a non-empty list of distinct"),
+    ],
+)
+def test_bad_params_name_the_key(data, message):
+    with pytest.raises(ParamsError, match=message):
+        from_dict(Params, data)
+
+
+def test_bad_yaml_and_missing_file(tmp_path):
+    bad = tmp_path / "params.yaml"
+    bad.write_text("suites: [spatial\n")
+    with pytest.raises(ParamsError, match="not valid YAML"):
+        load_params(bad)
+    with pytest.raises(ParamsError, match="params file not found"):
+        load_params(tmp_path / "absent.yaml")
