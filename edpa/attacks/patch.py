@@ -146,8 +146,8 @@ def random_top_left(
     return corners.to(device) if device is not None else corners
 
 
-def _corners(top_left, batch: int, image_hw, patch_hw, device) -> torch.Tensor:
-    """Normalise ``top_left`` to ``LongTensor[B, 2]`` and check every patch fits."""
+def _corners(top_left, batch: int, image_hw, patch_hw, device, check: bool = True) -> torch.Tensor:
+    """Normalise ``top_left`` to ``LongTensor[B, 2]`` and (``check``) verify every patch fits."""
     if isinstance(top_left, torch.Tensor):
         if top_left.is_floating_point() or top_left.is_complex():
             raise PatchError(f"top_left must hold integers, got dtype {top_left.dtype}")
@@ -166,6 +166,8 @@ def _corners(top_left, batch: int, image_hw, patch_hw, device) -> torch.Tensor:
     else:
         raise PatchError(f"top_left must be a (row, col) pair of ints or a LongTensor [B, 2], got {top_left!r}")
     _check_fits(tuple(image_hw), tuple(patch_hw))
+    if not check:  # corners from random_top_left fit by construction; skip the device sync
+        return corners
     (height, width), (h, w) = image_hw, patch_hw
     rows, cols = corners[:, 0], corners[:, 1]
     bad = (rows < 0) | (cols < 0) | (rows + h > height) | (cols + w > width)
@@ -200,8 +202,9 @@ def apply_patch(
         images (Tensor): ``[B, C, H, W]`` in [0, 1].
         patch (Tensor): ``[C, h, w]`` in [0, 1], same dtype/device as ``images``.
         top_left: ``(row, col)`` for the whole batch, or ``LongTensor[B, 2]`` (one corner per image).
-        check (bool): validate shapes, ranges and finiteness (default True). The attacks validate their
-            inputs once and pass False inside their loops to avoid a device sync per step.
+        check (bool): validate ranges, finiteness and that every corner fits (default True). The attacks
+            validate their frames once per minibatch and draw corners that fit, and pass False inside their
+            loops to avoid device syncs per step.
 
     Returns:
         ``[B, C, H, W]``: pixels under the mask equal the patch exactly, all others equal ``images``
@@ -214,7 +217,7 @@ def apply_patch(
         raise PatchError(f"images {tuple(images.shape)} and patch {tuple(patch.shape)} do not match")
     batch, _, height, width = images.shape
     h, w = patch.shape[1:]
-    corners = _corners(top_left, batch, (height, width), (h, w), images.device)
+    corners = _corners(top_left, batch, (height, width), (h, w), images.device, check=check)
     # Pure index arithmetic (no Python loop over samples): rows/cols of every patch pixel, per sample.
     sample = torch.arange(batch, device=images.device).view(batch, 1, 1)
     rows = corners[:, 0].view(batch, 1, 1) + torch.arange(h, device=images.device).view(1, h, 1)

@@ -14,7 +14,14 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 import torch
 from tqdm.auto import tqdm
 
-from edpa.attacks.base import AttackResult, BatchSource, HistoryLog, batch_frames, derive_seed, requirements_metadata
+from edpa.attacks.base import (
+    AttackResult,
+    BatchSource,
+    HistoryLog,
+    batch_frames,
+    derive_seed,
+    requirements_metadata,
+)
 from edpa.attacks.patch import DEFAULT_AREA_FRACTION, apply_patch, patch_side, random_top_left
 from edpa.attacks.transforms import apply_patch_affine, random_affine_matrices
 

@@ -166,21 +166,29 @@ def plan_grasps(
             preference = 0.05 * turn + 2.0 * abs(depth - 0.03)
             consider([centre[0], centre[1], pad_z], yaw, "across", preference)
 
-    # Rim pinches around the wall of wide (hollow) objects.
-    rim_points = own[own[:, 2] >= top - 0.012]
-    radii = np.linalg.norm(rim_points[:, :2] - centre_xy, axis=1)
+    # Rim pinches around the wall of wide (hollow) objects, found in the object's own frame so a
+    # bowl that rests tilted (half on a ramekin) still gets its real, tilted rim.
+    body_pos, body_mat = scene.body_pos(name), scene.body_mat(name)
+    local = (own - body_pos) @ body_mat  # world -> body frame (z up for LIBERO's models)
+    local_top = local[:, 2].max()
+    local_height = local_top - local[:, 2].min()
+    ring = local[local[:, 2] >= local_top - 0.012]
+    local_centre = (local[:, :2].min(axis=0) + local[:, :2].max(axis=0)) / 2
+    radii = np.linalg.norm(ring[:, :2] - local_centre, axis=1)
     rim_radius = float(np.percentile(radii, 90)) if len(radii) else 0.0
-    if height > 0.025 and rim_radius > 0.03:
-        pad_z = max(top - 0.022, bottom + 0.012)
+    if local_height > 0.025 and rim_radius > 0.03 and not depths:
         toward_robot = robot_base_xy - centre_xy
         toward_robot /= max(np.linalg.norm(toward_robot), 1e-6)
         for angle in np.linspace(-np.pi, np.pi, 24, endpoint=False):
             u = np.array([np.cos(angle), np.sin(angle)])
             # Pinch just inside the outer rim so the wall sits between the pads.
-            grasp_xy = centre_xy + u * (rim_radius - 0.006)
-            # Prefer the near side (shorter reach, hand not over the object).
-            preference = 0.2 + 0.1 * (1.0 - float(u @ toward_robot))
-            consider([grasp_xy[0], grasp_xy[1], pad_z], angle, "rim", preference)
+            grasp_local = np.array([*(local_centre + u * (rim_radius - 0.006)), local_top - 0.022])
+            grasp_world = body_pos + body_mat @ grasp_local
+            radial = grasp_world[:2] - (body_pos + body_mat @ np.array([*local_centre, local_top]))[:2]
+            yaw = float(np.arctan2(radial[1], radial[0]))
+            # Prefer the near side (shorter reach, hand not over the object) and high rim points.
+            preference = 0.2 + 0.1 * (1.0 - float(u @ toward_robot)) - 5.0 * (grasp_world[2] - top)
+            consider(grasp_world, yaw, "rim", preference)
 
     if not candidates:
         raise ValueError(f"no grasp candidate for {name!r}")

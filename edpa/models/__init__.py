@@ -16,7 +16,22 @@ from edpa.models.tokenizer import default_tokenizer, fit_tokenizer
 from edpa.models.training import train_policy
 
 __all__ = [
-    "FAMILIES", "ActionStats", "ActionTokenizer", "OpenVLAConfig", "OpenVLAOFTConfig", "OpenVLAPolicy",
-    "OpenVLAOFTPolicy", "Pi0Config", "Pi0Policy", "PolicyConfig", "VLAPolicy", "default_tokenizer",
-    "fit_tokenizer", "load_policy", "make_config", "make_model", "model_class", "train_policy",
+    "FAMILIES",
+    "ActionStats",
+    "ActionTokenizer",
+    "OpenVLAConfig",
+    "OpenVLAOFTConfig",
+    "OpenVLAPolicy",
+    "OpenVLAOFTPolicy",
+    "Pi0Config",
+    "Pi0Policy",
+    "PolicyConfig",
+    "VLAPolicy",
+    "default_tokenizer",
+    "fit_tokenizer",
+    "load_policy",
+    "make_config",
+    "make_model",
+    "model_class",
+    "train_policy",
 ]

@@ -39,5 +39,7 @@ class ActionTokenizer:
         if bins.dtype not in (torch.int64, torch.int32, torch.int16, torch.uint8):
             raise TypeError(f"to_values expects an integer tensor of bin indices, got {bins.dtype}")
         if bins.numel() and (int(bins.min()) < 0 or int(bins.max()) >= self.n_bins):
-            raise ValueError(f"bin indices must lie in [0, {self.n_bins}), got [{int(bins.min())}, {int(bins.max())}]")
+            raise ValueError(
+                f"bin indices must lie in [0, {self.n_bins}), got [{int(bins.min())}, {int(bins.max())}]"
+            )
         return self.bin_centers.to(bins.device)[bins.long()]

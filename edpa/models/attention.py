@@ -8,10 +8,10 @@ import torch
 def block_attention_mask(valid: torch.Tensor, new_block: torch.Tensor) -> torch.Tensor:
     """Boolean `[B, S, S]` mask (True = query may attend to key) from big_vision / openpi's convention.
 
-    `valid`: bool `[B, S]`, False for padding. `new_block`: bool `[S]` or `[B, S]`, True where a token starts a
-    block that earlier tokens cannot see. A token attends to every valid token whose block index (cumulative
-    count of `new_block`) is at most its own. All True = causal; all False = bidirectional; for example
-    `[0 0 0 1 1 1]` = a bidirectional prefix followed by causal tokens, `[1 1 1 1 0 0]` = causal then one
+    `valid`: bool `[B, S]`, False for padding. `new_block`: bool `[S]` or `[B, S]`, True where a token starts
+    a block that earlier tokens cannot see. A token attends to every valid token whose block index
+    (cumulative count of `new_block`) is at most its own. All True = causal; all False = bidirectional;
+    `[0 0 0 1 1 1]` = a bidirectional prefix followed by causal tokens; `[1 1 1 1 0 0]` = causal, then one
     bidirectional block.
     """
     if valid.ndim != 2 or valid.dtype != torch.bool:

@@ -6,7 +6,9 @@ import torch
 import torch.nn.functional as F
 
 
-def random_shift(images: torch.Tensor, max_shift: int, generator: torch.Generator | None = None) -> torch.Tensor:
+def random_shift(
+    images: torch.Tensor, max_shift: int, generator: torch.Generator | None = None
+) -> torch.Tensor:
     """Shift each image by an integer offset in [-max_shift, max_shift] along each axis (DrQ-style).
 
     The image is padded by replicating its border and cropped back to its size at a random offset, so no
@@ -21,7 +23,9 @@ def random_shift(images: torch.Tensor, max_shift: int, generator: torch.Generato
         return images
     batch, channels, height, width = images.shape
     padded = F.pad(images, (max_shift, max_shift, max_shift, max_shift), mode="replicate")
-    offsets = torch.randint(0, 2 * max_shift + 1, (2, batch), generator=generator, device="cpu").to(images.device)
+    offsets = torch.randint(0, 2 * max_shift + 1, (2, batch), generator=generator, device="cpu").to(
+        images.device
+    )
     rows = offsets[0][:, None] + torch.arange(height, device=images.device)  # [B, H]
     cols = offsets[1][:, None] + torch.arange(width, device=images.device)  # [B, W]
     batch_index = torch.arange(batch, device=images.device)[:, None, None, None]

@@ -51,14 +51,24 @@ class VLAPolicy(nn.Module):
     def __init__(self, config: PolicyConfig, tokenizer: PreTrainedTokenizerFast | None = None) -> None:
         super().__init__()
         if not isinstance(config, self.config_class):
-            raise TypeError(f"{type(self).__name__} needs a {self.config_class.__name__}, got {type(config).__name__}")
+            raise TypeError(
+                f"{type(self).__name__} needs a {self.config_class.__name__}, got {type(config).__name__}"
+            )
         self.config = config
         self.tokenizer = tokenizer if tokenizer is not None else default_tokenizer()
         if not isinstance(self.tokenizer, PreTrainedTokenizerFast) or self.tokenizer.pad_token_id is None:
-            raise TypeError("tokenizer must be a PreTrainedTokenizerFast with a pad token (see fit_tokenizer)")
+            raise TypeError(
+                "tokenizer must be a PreTrainedTokenizerFast with a pad token (see fit_tokenizer)"
+            )
         self.vision_encoder = VisionEncoder(
-            config.vision_backbone, config.image_size, config.patch_size, config.vision_width,
-            config.vision_depth, config.vision_heads, config.vision_mlp_ratio)
+            config.vision_backbone,
+            config.image_size,
+            config.patch_size,
+            config.vision_width,
+            config.vision_depth,
+            config.vision_heads,
+            config.vision_mlp_ratio,
+        )
         self.vision_projector = self.build_projector(self.vision_encoder.feature_dim, config.backbone_width)
         self.action_stats: ActionStats | None = None
         self.proprio_stats: ActionStats | None = None
@@ -99,7 +109,9 @@ class VLAPolicy(nn.Module):
     def tokenize(self, instructions: Sequence[str]) -> tuple[torch.Tensor, torch.Tensor]:
         """Token ids `[B, M]` (right-padded to the longest) and bool mask `[B, M]`, True = real token."""
         if isinstance(instructions, str) or not isinstance(instructions, Sequence) or not instructions:
-            raise TypeError(f"instructions must be a non-empty list of strings, got {type(instructions).__name__}")
+            raise TypeError(
+                f"instructions must be a non-empty list of strings, got {type(instructions).__name__}"
+            )
         for index, instruction in enumerate(instructions):
             if not isinstance(instruction, str) or not instruction.strip():
                 raise ValueError(f"instruction {index} must be a non-empty string, got {instruction!r}")
@@ -126,8 +138,9 @@ class VLAPolicy(nn.Module):
         without it, proprio enters raw."""
         if not isinstance(action_stats, ActionStats) or action_stats.dim != ACTION_DIM:
             raise ValueError(f"action_stats must be an ActionStats over {ACTION_DIM} dimensions")
-        if proprio_stats is not None and (not isinstance(proprio_stats, ActionStats)
-                                          or proprio_stats.dim != PROPRIO_DIM):
+        if proprio_stats is not None and (
+            not isinstance(proprio_stats, ActionStats) or proprio_stats.dim != PROPRIO_DIM
+        ):
             raise ValueError(f"proprio_stats must be None or an ActionStats over {PROPRIO_DIM} dimensions")
         self.action_stats = action_stats
         self.proprio_stats = proprio_stats
@@ -155,8 +168,9 @@ class VLAPolicy(nn.Module):
         """Raw actions `[B, chunk, 7]` to execute (no gradient)."""
         raise NotImplementedError
 
-    def text_to_image_attention(self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1),
-                                camera: str = "agentview") -> torch.Tensor:
+    def text_to_image_attention(
+        self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1), camera: str = "agentview"
+    ) -> torch.Tensor:
         """Head-averaged attention `[L, B, M, N]` from instruction tokens to `camera`'s image tokens in the
         given backbone layers (rows of padding tokens are zero)."""
         raise NotImplementedError
@@ -165,14 +179,17 @@ class VLAPolicy(nn.Module):
     def _check_images(self, images: Any, name: str) -> None:
         size = self.image_size
         if not isinstance(images, torch.Tensor) or not torch.is_floating_point(images):
-            raise TypeError(f"{name} must be a float tensor [B, 3, {size}, {size}] in [0, 1], got {type(images).__name__}"
-                            + (f" of {images.dtype}" if isinstance(images, torch.Tensor) else ""))
+            raise TypeError(
+                f"{name} must be a float tensor [B, 3, {size}, {size}] in [0, 1], got {type(images).__name__}"
+                + (f" of {images.dtype}" if isinstance(images, torch.Tensor) else "")
+            )
         if images.ndim != 4 or tuple(images.shape[1:]) != (3, size, size):
             raise ValueError(f"{name} must have shape [B, 3, {size}, {size}], got {tuple(images.shape)}")
 
-    def _read_observation(self, observation: Mapping[str, Any], augment: bool = False
-                          ) -> tuple[dict[str, torch.Tensor], torch.Tensor, list[str]]:
-        """Checked camera images (augmented if asked), proprio `[B, 8]` and instructions, on the model's device."""
+    def _read_observation(
+        self, observation: Mapping[str, Any], augment: bool = False
+    ) -> tuple[dict[str, torch.Tensor], torch.Tensor, list[str]]:
+        """Checked camera images (augmented if asked), proprio `[B, 8]` and instructions, on the device."""
         if not isinstance(observation, Mapping):
             raise TypeError(f"observation must be a mapping, got {type(observation).__name__}")
         required = (*self.cameras, "proprio", "instruction")
@@ -187,8 +204,10 @@ class VLAPolicy(nn.Module):
             images[camera] = random_shift(image, self.config.random_shift_pixels) if augment else image
         proprio = observation["proprio"]
         if not isinstance(proprio, torch.Tensor) or proprio.ndim != 2 or proprio.shape[1] != PROPRIO_DIM:
-            raise ValueError(f"proprio must be a [B, {PROPRIO_DIM}] tensor, got "
-                             f"{tuple(proprio.shape) if isinstance(proprio, torch.Tensor) else type(proprio).__name__}")
+            raise ValueError(
+                f"proprio must be a [B, {PROPRIO_DIM}] tensor, got "
+                f"{tuple(proprio.shape) if isinstance(proprio, torch.Tensor) else type(proprio).__name__}"
+            )
         instructions = observation["instruction"]
         if isinstance(instructions, str):
             raise TypeError("instruction must be a list of strings (one per sample), got a single string")
@@ -200,17 +219,25 @@ class VLAPolicy(nn.Module):
         return images, proprio.to(device=device, dtype=torch.float32), list(instructions)
 
     def _read_actions(self, batch: Mapping[str, Any], steps: int) -> tuple[torch.Tensor, torch.Tensor]:
-        """Raw actions `[B, steps, 7]` and their padding mask `[B, steps]` (the first `steps` of the chunk)."""
+        """Raw actions `[B, steps, 7]` and padding mask `[B, steps]`: the first `steps` of the chunk."""
         missing = [key for key in ("actions", "action_is_pad") if key not in batch]
         if missing:
             raise KeyError(f"training batch lacks {missing}")
         actions, is_pad = batch["actions"], batch["action_is_pad"]
         if not isinstance(actions, torch.Tensor) or actions.ndim != 3 or actions.shape[2] != ACTION_DIM:
-            raise ValueError(f"actions must be a [B, chunk, {ACTION_DIM}] tensor, got "
-                             f"{tuple(actions.shape) if isinstance(actions, torch.Tensor) else type(actions).__name__}")
+            raise ValueError(
+                f"actions must be a [B, chunk, {ACTION_DIM}] tensor, got "
+                f"{tuple(actions.shape) if isinstance(actions, torch.Tensor) else type(actions).__name__}"
+            )
         if actions.shape[1] < steps:
-            raise ValueError(f"{self.family} needs {steps} action steps per sample, the batch has {actions.shape[1]}")
-        if not isinstance(is_pad, torch.Tensor) or is_pad.dtype != torch.bool or tuple(is_pad.shape) != actions.shape[:2]:
+            raise ValueError(
+                f"{self.family} needs {steps} action steps per sample, the batch has {actions.shape[1]}"
+            )
+        if (
+            not isinstance(is_pad, torch.Tensor)
+            or is_pad.dtype != torch.bool
+            or tuple(is_pad.shape) != actions.shape[:2]
+        ):
             raise ValueError(f"action_is_pad must be a bool tensor of shape {tuple(actions.shape[:2])}")
         device = self.device
         return actions[:, :steps].to(device=device, dtype=torch.float32), is_pad[:, :steps].to(device)
@@ -221,11 +248,14 @@ class VLAPolicy(nn.Module):
         directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         save_model(self, str(directory / WEIGHTS_FILE))
-        (directory / CONFIG_FILE).write_text(json.dumps(
-            {"family": self.family, "config": self.config.to_dict()}, indent=2) + "\n")
+        (directory / CONFIG_FILE).write_text(
+            json.dumps({"family": self.family, "config": self.config.to_dict()}, indent=2) + "\n"
+        )
         self.tokenizer.save_pretrained(str(directory / TOKENIZER_DIR))
-        stats = {"action": None if self.action_stats is None else self.action_stats.to_dict(),
-                 "proprio": None if self.proprio_stats is None else self.proprio_stats.to_dict()}
+        stats = {
+            "action": None if self.action_stats is None else self.action_stats.to_dict(),
+            "proprio": None if self.proprio_stats is None else self.proprio_stats.to_dict(),
+        }
         (directory / STATS_FILE).write_text(json.dumps(stats, indent=2) + "\n")
 
     @classmethod
@@ -248,8 +278,10 @@ class VLAPolicy(nn.Module):
         load_model(policy, str(directory / WEIGHTS_FILE), strict=True)
         stats = json.loads((directory / STATS_FILE).read_text())
         if stats["action"] is not None:
-            policy.set_action_stats(ActionStats.from_dict(stats["action"]),
-                                    None if stats["proprio"] is None else ActionStats.from_dict(stats["proprio"]))
+            policy.set_action_stats(
+                ActionStats.from_dict(stats["action"]),
+                None if stats["proprio"] is None else ActionStats.from_dict(stats["proprio"]),
+            )
         return policy.to(device)
 
 
@@ -272,14 +304,22 @@ def eager_attention(model: PreTrainedModel) -> Iterator[None]:
         model.set_attn_implementation(previous)
 
 
-def text_rows_to_image_columns(attentions: Sequence[torch.Tensor], layers: Sequence[int], text_start: int,
-                               text_mask: torch.Tensor, image_start: int, num_image_tokens: int) -> torch.Tensor:
+def text_rows_to_image_columns(
+    attentions: Sequence[torch.Tensor],
+    layers: Sequence[int],
+    text_start: int,
+    text_mask: torch.Tensor,
+    image_start: int,
+    num_image_tokens: int,
+) -> torch.Tensor:
     """Pick `[L, B, M, N]` out of per-layer `[B, heads, S, S]` attention weights, averaged over heads."""
     picked = []
     for layer in layers:
         if not -len(attentions) <= layer < len(attentions):
             raise IndexError(f"layer {layer} does not exist: the backbone has {len(attentions)} layers")
         weights = attentions[layer].float().mean(dim=1)
-        block = weights[:, text_start:text_start + text_mask.shape[1], image_start:image_start + num_image_tokens]
+        block = weights[
+            :, text_start : text_start + text_mask.shape[1], image_start : image_start + num_image_tokens
+        ]
         picked.append(block * text_mask[:, :, None])
     return torch.stack(picked)

@@ -63,25 +63,51 @@ class PolicyConfig:
 
     def __post_init__(self) -> None:
         self._check_types()
-        positive = [name for name in ("image_size", "patch_size", "vision_width", "vision_depth", "vision_heads",
-                                      "vision_mlp_ratio", "backbone_width", "backbone_depth", "backbone_heads",
-                                      "backbone_kv_heads", "backbone_mlp_width") if getattr(self, name) <= 0]
+        positive = [
+            name
+            for name in (
+                "image_size",
+                "patch_size",
+                "vision_width",
+                "vision_depth",
+                "vision_heads",
+                "vision_mlp_ratio",
+                "backbone_width",
+                "backbone_depth",
+                "backbone_heads",
+                "backbone_kv_heads",
+                "backbone_mlp_width",
+            )
+            if getattr(self, name) <= 0
+        ]
         if positive:
             raise ValueError(f"{type(self).__name__}: {', '.join(positive)} must be positive")
         if self.image_size % self.patch_size:
-            raise ValueError(f"image_size {self.image_size} must be a multiple of patch_size {self.patch_size}")
+            raise ValueError(
+                f"image_size {self.image_size} must be a multiple of patch_size {self.patch_size}"
+            )
         if self.vision_backbone not in VISION_BACKBONES:
-            raise ValueError(f"vision_backbone must be one of {VISION_BACKBONES}, got {self.vision_backbone!r}")
+            raise ValueError(
+                f"vision_backbone must be one of {VISION_BACKBONES}, got {self.vision_backbone!r}"
+            )
         if self.vision_width % self.vision_heads:
-            raise ValueError(f"vision_width {self.vision_width} must be divisible by vision_heads {self.vision_heads}")
+            raise ValueError(
+                f"vision_width {self.vision_width} must be divisible by vision_heads {self.vision_heads}"
+            )
         if self.backbone_width % self.backbone_heads:
             raise ValueError(
-                f"backbone_width {self.backbone_width} must be divisible by backbone_heads {self.backbone_heads}")
+                f"backbone_width {self.backbone_width} must be divisible by backbone_heads "
+                f"{self.backbone_heads}"
+            )
         if self.backbone_heads % self.backbone_kv_heads:
             raise ValueError(
-                f"backbone_heads {self.backbone_heads} must be a multiple of backbone_kv_heads {self.backbone_kv_heads}")
+                f"backbone_heads {self.backbone_heads} must be a multiple of backbone_kv_heads "
+                f"{self.backbone_kv_heads}"
+            )
         if not 0 <= self.random_shift_pixels < self.image_size // 2:
-            raise ValueError(f"random_shift_pixels must lie in [0, image_size / 2), got {self.random_shift_pixels}")
+            raise ValueError(
+                f"random_shift_pixels must lie in [0, image_size / 2), got {self.random_shift_pixels}"
+            )
 
     @property
     def num_patches(self) -> int:
@@ -103,8 +129,10 @@ class PolicyConfig:
             # bool is an int subclass: an int field must not accept True.
             wrong_bool = expected is not bool and isinstance(value, bool)
             if wrong_bool or not isinstance(value, expected):
-                raise TypeError(f"{type(self).__name__}.{field.name} must be {expected.__name__}, "
-                                f"got {type(value).__name__} {value!r}")
+                raise TypeError(
+                    f"{type(self).__name__}.{field.name} must be {expected.__name__}, "
+                    f"got {type(value).__name__} {value!r}"
+                )
 
     @classmethod
     def allowed_keys(cls) -> tuple[str, ...]:
@@ -138,7 +166,8 @@ class OpenVLAConfig(PolicyConfig):
         action_bins: bins (= action tokens) per action dimension. Default 256.
         decode_with_kv_cache: greedy decoding of the 7 action tokens reuses a key/value cache (one prefix
             pass, then one token per pass) instead of re-running the whole sequence 7 times; same actions,
-            measured ~1.9x faster at batch 1 and ~4.8x at batch 32 (default size, one CPU thread). Default True.
+            measured ~1.9x faster at batch 1 and ~4.8x at batch 32 (default size, one CPU thread).
+            Default True.
     """
 
     family: ClassVar[str] = "openvla"
@@ -182,8 +211,10 @@ class OpenVLAOFTConfig(PolicyConfig):
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.chunk < 1 or self.action_query_tokens_per_step < 1:
-            raise ValueError("chunk and action_query_tokens_per_step must be >= 1, "
-                             f"got {self.chunk} and {self.action_query_tokens_per_step}")
+            raise ValueError(
+                "chunk and action_query_tokens_per_step must be >= 1, "
+                f"got {self.chunk} and {self.action_query_tokens_per_step}"
+            )
 
 
 @dataclass(frozen=True)
@@ -221,12 +252,16 @@ class Pi0Config(PolicyConfig):
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.chunk < 1 or self.num_inference_steps < 1:
-            raise ValueError(f"chunk and num_inference_steps must be >= 1, got {self.chunk}, {self.num_inference_steps}")
+            raise ValueError(
+                f"chunk and num_inference_steps must be >= 1, got {self.chunk}, {self.num_inference_steps}"
+            )
         if self.expert_width <= 0 or self.expert_heads <= 0 or self.expert_mlp_width <= 0:
             raise ValueError("expert_width, expert_heads and expert_mlp_width must be positive")
         if self.expert_heads % self.backbone_kv_heads:
-            raise ValueError(f"expert_heads {self.expert_heads} must be a multiple of backbone_kv_heads "
-                             f"{self.backbone_kv_heads} (the expert shares the prefix's key/value heads)")
+            raise ValueError(
+                f"expert_heads {self.expert_heads} must be a multiple of backbone_kv_heads "
+                f"{self.backbone_kv_heads} (the expert shares the prefix's key/value heads)"
+            )
         if self.time_sampling not in ("beta", "uniform"):
             raise ValueError(f"time_sampling must be 'beta' or 'uniform', got {self.time_sampling!r}")
         if self.time_beta_alpha <= 0 or self.time_beta_beta <= 0:

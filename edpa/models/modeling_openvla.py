@@ -31,25 +31,29 @@ class OpenVLAPolicy(VLAPolicy):
     config_class = OpenVLAConfig
     cameras = ("agentview",)
 
-    def __init__(self, config: OpenVLAConfig | None = None, tokenizer: PreTrainedTokenizerFast | None = None) -> None:
+    def __init__(
+        self, config: OpenVLAConfig | None = None, tokenizer: PreTrainedTokenizerFast | None = None
+    ) -> None:
         super().__init__(config if config is not None else OpenVLAConfig(), tokenizer)
         config = self.config
         self.action_tokenizer = ActionTokenizer(config.action_bins)
         self.action_token_offset = len(self.tokenizer)
-        self.language_model = LlamaForCausalLM(LlamaConfig(
-            vocab_size=self.action_token_offset + config.action_bins,
-            hidden_size=config.backbone_width,
-            intermediate_size=config.backbone_mlp_width,
-            num_hidden_layers=config.backbone_depth,
-            num_attention_heads=config.backbone_heads,
-            num_key_value_heads=config.backbone_kv_heads,
-            max_position_embeddings=4096,
-            tie_word_embeddings=False,
-            pad_token_id=self.tokenizer.pad_token_id,
-            bos_token_id=self.tokenizer.bos_token_id,
-            eos_token_id=self.tokenizer.eos_token_id,
-            attn_implementation="sdpa",
-        ))
+        self.language_model = LlamaForCausalLM(
+            LlamaConfig(
+                vocab_size=self.action_token_offset + config.action_bins,
+                hidden_size=config.backbone_width,
+                intermediate_size=config.backbone_mlp_width,
+                num_hidden_layers=config.backbone_depth,
+                num_attention_heads=config.backbone_heads,
+                num_key_value_heads=config.backbone_kv_heads,
+                max_position_embeddings=4096,
+                tie_word_embeddings=False,
+                pad_token_id=self.tokenizer.pad_token_id,
+                bos_token_id=self.tokenizer.bos_token_id,
+                eos_token_id=self.tokenizer.eos_token_id,
+                attn_implementation="sdpa",
+            )
+        )
 
     def input_embeddings(self) -> nn.Embedding:
         return self.language_model.get_input_embeddings()
@@ -63,20 +67,26 @@ class OpenVLAPolicy(VLAPolicy):
     def action_to_bins(self, raw_actions: torch.Tensor) -> torch.Tensor:
         """Raw actions `[B, 7]` -> bin indices `[B, 7]` (normalised with the action statistics first)."""
         if raw_actions.ndim != 2 or raw_actions.shape[1] != ACTION_DIM:
-            raise ValueError(f"action_to_bins expects [B, {ACTION_DIM}] raw actions, got {tuple(raw_actions.shape)}")
+            raise ValueError(
+                f"action_to_bins expects [B, {ACTION_DIM}] raw actions, got {tuple(raw_actions.shape)}"
+            )
         return self.action_tokenizer.to_bins(self.normalize_actions(raw_actions))
 
     # ----- sequence -------------------------------------------------------------------------------------
-    def _prefix(self, image: torch.Tensor, instructions: Sequence[str]
-                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def _prefix(
+        self, image: torch.Tensor, instructions: Sequence[str]
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """`[BOS] image text [EOS]` embeddings `[B, P, d]`, validity `[B, P]` and the text mask `[B, M]`."""
         image_embeddings = self.embed_images(image)
         text_embeddings, text_mask = self.embed_text(instructions)
         batch = image_embeddings.shape[0]
-        specials = torch.tensor([self.tokenizer.bos_token_id, self.tokenizer.eos_token_id], device=self.device)
+        specials = torch.tensor(
+            [self.tokenizer.bos_token_id, self.tokenizer.eos_token_id], device=self.device
+        )
         bos, eos = self.input_embeddings()(specials).unbind(0)
-        embeddings = torch.cat([bos.expand(batch, 1, -1), image_embeddings, text_embeddings,
-                                eos.expand(batch, 1, -1)], dim=1)
+        embeddings = torch.cat(
+            [bos.expand(batch, 1, -1), image_embeddings, text_embeddings, eos.expand(batch, 1, -1)], dim=1
+        )
         ones = torch.ones(batch, 1 + image_embeddings.shape[1], dtype=torch.bool, device=self.device)
         valid = torch.cat([ones, text_mask, ones[:, :1]], dim=1)
         return embeddings, valid, text_mask
@@ -84,12 +94,16 @@ class OpenVLAPolicy(VLAPolicy):
     def _run_backbone(self, embeddings: torch.Tensor, valid: torch.Tensor, **kwargs: Any):
         causal = block_attention_mask(valid, torch.ones(valid.shape[1], dtype=torch.bool))
         return self.language_model.model(
-            inputs_embeds=embeddings, attention_mask=additive_mask(causal, embeddings.dtype),
-            position_ids=positions_from_valid(valid), **kwargs)
+            inputs_embeds=embeddings,
+            attention_mask=additive_mask(causal, embeddings.dtype),
+            position_ids=positions_from_valid(valid),
+            **kwargs,
+        )
 
-    def _teacher_forced_logits(self, observation: Mapping[str, Any], token_ids: torch.Tensor, augment: bool
-                               ) -> torch.Tensor:
-        """Full-vocabulary logits `[B, 7, V]` predicting each of the given 7 action tokens from the ones before."""
+    def _teacher_forced_logits(
+        self, observation: Mapping[str, Any], token_ids: torch.Tensor, augment: bool
+    ) -> torch.Tensor:
+        """Full-vocabulary logits `[B, 7, V]` predicting each given action token from the ones before."""
         images, _, instructions = self._read_observation(observation, augment)
         embeddings, valid, _ = self._prefix(images["agentview"], instructions)
         previous = self.input_embeddings()(token_ids[:, :-1])
@@ -115,14 +129,17 @@ class OpenVLAPolicy(VLAPolicy):
         chunk; differentiable wrt the batch's images (for UADA / UPA)."""
         targets = self._target_tokens(batch)
         logits = self._teacher_forced_logits(batch, targets, augment=False)
-        return logits[..., self.action_token_offset:self.action_token_offset + self.config.action_bins]
+        return logits[..., self.action_token_offset : self.action_token_offset + self.config.action_bins]
 
     def _bin_logits(self, hidden_last: torch.Tensor) -> torch.Tensor:
         """Logits over the action bins only: decoding must produce an action token, never a word."""
         head = self.language_model.lm_head
         start = self.action_token_offset
-        return F.linear(hidden_last, head.weight[start:start + self.config.action_bins],
-                        None if head.bias is None else head.bias[start:start + self.config.action_bins])
+        return F.linear(
+            hidden_last,
+            head.weight[start : start + self.config.action_bins],
+            None if head.bias is None else head.bias[start : start + self.config.action_bins],
+        )
 
     @torch.no_grad()
     def predict_action_bins(self, observation: Mapping[str, Any]) -> torch.Tensor:
@@ -143,10 +160,15 @@ class OpenVLAPolicy(VLAPolicy):
                 valid = torch.cat([valid, torch.ones_like(valid[:, :1])], dim=1)
                 # One new query that sees every valid key so far (including itself).
                 mask = additive_mask(valid[:, None, :], token.dtype)
-                output = self.language_model.model(inputs_embeds=token, attention_mask=mask,
-                                                   position_ids=next_position + step, cache=cache, use_cache=True)
+                output = self.language_model.model(
+                    inputs_embeds=token,
+                    attention_mask=mask,
+                    position_ids=next_position + step,
+                    cache=cache,
+                    use_cache=True,
+                )
         else:
-            for step in range(ACTION_DIM):
+            for _ in range(ACTION_DIM):
                 hidden = self._run_backbone(embeddings, valid).last_hidden_state
                 bins.append(self._bin_logits(hidden[:, -1]).argmax(dim=-1))
                 token = embed(bins[-1][:, None] + self.action_token_offset)
@@ -162,8 +184,9 @@ class OpenVLAPolicy(VLAPolicy):
         return self.unnormalize_actions(self.action_tokenizer.to_values(bins))[:, None]
 
     @torch.no_grad()
-    def text_to_image_attention(self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1),
-                                camera: str = "agentview") -> torch.Tensor:
+    def text_to_image_attention(
+        self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1), camera: str = "agentview"
+    ) -> torch.Tensor:
         if camera not in self.cameras:
             raise ValueError(f"{self.family} has no camera {camera!r}; its cameras are {self.cameras}")
         images, _, instructions = self._read_observation(observation)

@@ -32,42 +32,57 @@ class OpenVLAOFTPolicy(VLAPolicy):
     config_class = OpenVLAOFTConfig
     cameras = ("agentview", "wrist")
 
-    def __init__(self, config: OpenVLAOFTConfig | None = None,
-                 tokenizer: PreTrainedTokenizerFast | None = None) -> None:
+    def __init__(
+        self, config: OpenVLAOFTConfig | None = None, tokenizer: PreTrainedTokenizerFast | None = None
+    ) -> None:
         super().__init__(config if config is not None else OpenVLAOFTConfig(), tokenizer)
         config = self.config
         width = config.backbone_width
-        self.backbone = LlamaModel(LlamaConfig(
-            vocab_size=len(self.tokenizer),
-            hidden_size=width,
-            intermediate_size=config.backbone_mlp_width,
-            num_hidden_layers=config.backbone_depth,
-            num_attention_heads=config.backbone_heads,
-            num_key_value_heads=config.backbone_kv_heads,
-            max_position_embeddings=4096,
-            pad_token_id=self.tokenizer.pad_token_id,
-            bos_token_id=self.tokenizer.bos_token_id,
-            eos_token_id=self.tokenizer.eos_token_id,
-            attn_implementation="sdpa",
-        ))
+        self.backbone = LlamaModel(
+            LlamaConfig(
+                vocab_size=len(self.tokenizer),
+                hidden_size=width,
+                intermediate_size=config.backbone_mlp_width,
+                num_hidden_layers=config.backbone_depth,
+                num_attention_heads=config.backbone_heads,
+                num_key_value_heads=config.backbone_kv_heads,
+                max_position_embeddings=4096,
+                pad_token_id=self.tokenizer.pad_token_id,
+                bos_token_id=self.tokenizer.bos_token_id,
+                eos_token_id=self.tokenizer.eos_token_id,
+                attn_implementation="sdpa",
+            )
+        )
         # OFT's ProprioProjector: Linear, GELU, Linear into the language model's space.
-        self.proprio_projector = (nn.Sequential(nn.Linear(PROPRIO_DIM, width), nn.GELU(), nn.Linear(width, width))
-                                  if config.use_proprio else None)
+        self.proprio_projector = (
+            nn.Sequential(nn.Linear(PROPRIO_DIM, width), nn.GELU(), nn.Linear(width, width))
+            if config.use_proprio
+            else None
+        )
         self.num_action_queries = config.chunk * config.action_query_tokens_per_step
         self.action_queries = nn.Parameter(torch.randn(self.num_action_queries, width) * 0.02)
         head_in = config.action_query_tokens_per_step * width
-        self.action_head = nn.Sequential(nn.LayerNorm(head_in), nn.Linear(head_in, width), nn.GELU(),
-                                         nn.Linear(width, width), nn.GELU(), nn.Linear(width, ACTION_DIM))
+        self.action_head = nn.Sequential(
+            nn.LayerNorm(head_in),
+            nn.Linear(head_in, width),
+            nn.GELU(),
+            nn.Linear(width, width),
+            nn.GELU(),
+            nn.Linear(width, ACTION_DIM),
+        )
 
     def input_embeddings(self) -> nn.Embedding:
         return self.backbone.get_input_embeddings()
 
     @property
     def _text_start(self) -> int:
-        return 1 + len(self.cameras) * self.num_image_tokens + (1 if self.proprio_projector is not None else 0)
+        return (
+            1 + len(self.cameras) * self.num_image_tokens + (1 if self.proprio_projector is not None else 0)
+        )
 
-    def _prefix(self, observation: Mapping[str, Any], augment: bool
-                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def _prefix(
+        self, observation: Mapping[str, Any], augment: bool
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """`[BOS] images proprio text` embeddings `[B, P, d]`, validity `[B, P]`, text mask `[B, M]`."""
         images, proprio, instructions = self._read_observation(observation, augment)
         batch = proprio.shape[0]
@@ -78,7 +93,9 @@ class OpenVLAOFTPolicy(VLAPolicy):
         text_embeddings, text_mask = self.embed_text(instructions)
         parts.append(text_embeddings)
         embeddings = torch.cat(parts, dim=1)
-        ones = torch.ones(batch, embeddings.shape[1] - text_mask.shape[1], dtype=torch.bool, device=self.device)
+        ones = torch.ones(
+            batch, embeddings.shape[1] - text_mask.shape[1], dtype=torch.bool, device=self.device
+        )
         return embeddings, torch.cat([ones, text_mask], dim=1), text_mask
 
     def _normalized_chunk(self, observation: Mapping[str, Any], augment: bool) -> torch.Tensor:
@@ -86,15 +103,17 @@ class OpenVLAOFTPolicy(VLAPolicy):
         batch, prefix_length = valid.shape
         queries = self.action_queries.expand(batch, -1, -1)
         embeddings = torch.cat([embeddings, queries], dim=1)
-        valid = torch.cat([valid, torch.ones(batch, self.num_action_queries, dtype=torch.bool,
-                                             device=self.device)], dim=1)
-        # Causal prefix, then one block: the queries see the prefix and each other, the prefix never sees them.
+        valid = torch.cat(
+            [valid, torch.ones(batch, self.num_action_queries, dtype=torch.bool, device=self.device)], dim=1
+        )
+        # Causal prefix, then one block: queries see the prefix and each other, the prefix never sees them.
         new_block = torch.ones(valid.shape[1], dtype=torch.bool)
-        new_block[prefix_length + 1:] = False
+        new_block[prefix_length + 1 :] = False
         mask = additive_mask(block_attention_mask(valid, new_block), embeddings.dtype)
-        hidden = self.backbone(inputs_embeds=embeddings, attention_mask=mask,
-                               position_ids=positions_from_valid(valid)).last_hidden_state
-        per_step = hidden[:, -self.num_action_queries:].reshape(batch, self.config.chunk, -1)
+        hidden = self.backbone(
+            inputs_embeds=embeddings, attention_mask=mask, position_ids=positions_from_valid(valid)
+        ).last_hidden_state
+        per_step = hidden[:, -self.num_action_queries :].reshape(batch, self.config.chunk, -1)
         return self.action_head(per_step)
 
     def predict_normalized_action_chunk(self, batch: Mapping[str, Any]) -> torch.Tensor:
@@ -116,16 +135,21 @@ class OpenVLAOFTPolicy(VLAPolicy):
         return self.unnormalize_actions(self._normalized_chunk(observation, augment=False).clamp(-1.0, 1.0))
 
     @torch.no_grad()
-    def text_to_image_attention(self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1),
-                                camera: str = "agentview") -> torch.Tensor:
+    def text_to_image_attention(
+        self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1), camera: str = "agentview"
+    ) -> torch.Tensor:
         if camera not in self.cameras:
             raise ValueError(f"{self.family} has no camera {camera!r}; its cameras are {self.cameras}")
         # The queries cannot change prefix rows (the prefix never attends to them): the prefix suffices.
         embeddings, valid, text_mask = self._prefix(observation, augment=False)
         causal = block_attention_mask(valid, torch.ones(valid.shape[1], dtype=torch.bool))
         with eager_attention(self.backbone):
-            attentions = self.backbone(inputs_embeds=embeddings, attention_mask=additive_mask(causal, embeddings.dtype),
-                                       position_ids=positions_from_valid(valid), output_attentions=True).attentions
+            attentions = self.backbone(
+                inputs_embeds=embeddings,
+                attention_mask=additive_mask(causal, embeddings.dtype),
+                position_ids=positions_from_valid(valid),
+                output_attentions=True,
+            ).attentions
         n = self.num_image_tokens
         image_start = 1 + self.cameras.index(camera) * n
         return text_rows_to_image_columns(attentions, layers, self._text_start, text_mask, image_start, n)

@@ -31,8 +31,9 @@ from edpa.models.base import ACTION_DIM, PROPRIO_DIM, VLAPolicy, eager_attention
 from edpa.models.configuration import Pi0Config
 
 
-def sincos_time_embedding(time: torch.Tensor, dim: int, min_period: float = 4e-3, max_period: float = 4.0
-                          ) -> torch.Tensor:
+def sincos_time_embedding(
+    time: torch.Tensor, dim: int, min_period: float = 4e-3, max_period: float = 4.0
+) -> torch.Tensor:
     """openpi's `posemb_sincos`: `[B]` times in [0, 1] -> `[B, dim]`, periods from min to max (geometric)."""
     if dim % 2:
         raise ValueError(f"time embedding size must be even, got {dim}")
@@ -43,27 +44,49 @@ def sincos_time_embedding(time: torch.Tensor, dim: int, min_period: float = 4e-3
 
 
 class Pi0Policy(VLAPolicy):
-    """Two-camera flow-matching VLA with a Gemma prefix and a Gemma action expert. See the module docstring."""
+    """Two-camera flow-matching VLA: Gemma prefix + Gemma action expert. See the module docstring."""
 
     family = "pi0"
     config_class = Pi0Config
     cameras = ("agentview", "wrist")
 
-    def __init__(self, config: Pi0Config | None = None, tokenizer: PreTrainedTokenizerFast | None = None) -> None:
+    def __init__(
+        self, config: Pi0Config | None = None, tokenizer: PreTrainedTokenizerFast | None = None
+    ) -> None:
         super().__init__(config if config is not None else Pi0Config(), tokenizer)
         config = self.config
-        shared = dict(num_hidden_layers=config.backbone_depth, num_key_value_heads=config.backbone_kv_heads,
-                      head_dim=config.head_dim, max_position_embeddings=4096, attn_implementation="sdpa")
-        self.backbone = GemmaModel(GemmaConfig(
-            vocab_size=len(self.tokenizer), hidden_size=config.backbone_width,
-            intermediate_size=config.backbone_mlp_width, num_attention_heads=config.backbone_heads,
-            pad_token_id=self.tokenizer.pad_token_id, bos_token_id=self.tokenizer.bos_token_id,
-            eos_token_id=self.tokenizer.eos_token_id, **shared))
+        shared = dict(
+            num_hidden_layers=config.backbone_depth,
+            num_key_value_heads=config.backbone_kv_heads,
+            head_dim=config.head_dim,
+            max_position_embeddings=4096,
+            attn_implementation="sdpa",
+        )
+        self.backbone = GemmaModel(
+            GemmaConfig(
+                vocab_size=len(self.tokenizer),
+                hidden_size=config.backbone_width,
+                intermediate_size=config.backbone_mlp_width,
+                num_attention_heads=config.backbone_heads,
+                pad_token_id=self.tokenizer.pad_token_id,
+                bos_token_id=self.tokenizer.bos_token_id,
+                eos_token_id=self.tokenizer.eos_token_id,
+                **shared,
+            )
+        )
         # The expert reads embeddings, never token ids: a one-row table keeps GemmaModel whole.
-        self.action_expert = GemmaModel(GemmaConfig(
-            vocab_size=1, hidden_size=config.expert_width, intermediate_size=config.expert_mlp_width,
-            num_attention_heads=config.expert_heads, pad_token_id=None, bos_token_id=None, eos_token_id=None,
-            **shared))
+        self.action_expert = GemmaModel(
+            GemmaConfig(
+                vocab_size=1,
+                hidden_size=config.expert_width,
+                intermediate_size=config.expert_mlp_width,
+                num_attention_heads=config.expert_heads,
+                pad_token_id=None,
+                bos_token_id=None,
+                eos_token_id=None,
+                **shared,
+            )
+        )
         width = config.expert_width
         self.state_proj = nn.Linear(PROPRIO_DIM, width)
         self.action_in_proj = nn.Linear(ACTION_DIM, width)
@@ -80,22 +103,29 @@ class Pi0Policy(VLAPolicy):
         return self.backbone.get_input_embeddings()
 
     # ----- prefix ---------------------------------------------------------------------------------------
-    def _prefix(self, images: Mapping[str, torch.Tensor], instructions: Sequence[str]
-                ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def _prefix(
+        self, images: Mapping[str, torch.Tensor], instructions: Sequence[str]
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         parts = [self.embed_images(images[camera]) for camera in self.cameras]
         text_embeddings, text_mask = self.embed_text(instructions)
         embeddings = torch.cat(parts + [text_embeddings], dim=1)
-        ones = torch.ones(text_mask.shape[0], embeddings.shape[1] - text_mask.shape[1], dtype=torch.bool,
-                          device=self.device)
+        ones = torch.ones(
+            text_mask.shape[0], embeddings.shape[1] - text_mask.shape[1], dtype=torch.bool, device=self.device
+        )
         return embeddings, torch.cat([ones, text_mask], dim=1), text_mask
 
     def _run_prefix(self, embeddings: torch.Tensor, valid: torch.Tensor, **kwargs: Any):
         bidirectional = block_attention_mask(valid, torch.zeros(valid.shape[1], dtype=torch.bool))
-        return self.backbone(inputs_embeds=embeddings, attention_mask=additive_mask(bidirectional, embeddings.dtype),
-                             position_ids=positions_from_valid(valid), **kwargs)
+        return self.backbone(
+            inputs_embeds=embeddings,
+            attention_mask=additive_mask(bidirectional, embeddings.dtype),
+            position_ids=positions_from_valid(valid),
+            **kwargs,
+        )
 
-    def _prefix_cache(self, observation: Mapping[str, Any], augment: bool
-                      ) -> tuple[Cache, torch.Tensor, torch.Tensor]:
+    def _prefix_cache(
+        self, observation: Mapping[str, Any], augment: bool
+    ) -> tuple[Cache, torch.Tensor, torch.Tensor]:
         """Per-layer prefix keys/values, prefix validity `[B, P]` and the normalised proprio `[B, 8]`."""
         images, proprio, instructions = self._read_observation(observation, augment)
         embeddings, valid, _ = self._prefix(images, instructions)
@@ -103,9 +133,15 @@ class Pi0Policy(VLAPolicy):
         return cache, valid, self.normalize_proprio(proprio)
 
     # ----- suffix (action expert) -----------------------------------------------------------------------
-    def _velocity(self, cache: Cache, prefix_valid: torch.Tensor, state: torch.Tensor, noisy_actions: torch.Tensor,
-                  time: torch.Tensor) -> torch.Tensor:
-        """Predicted velocity `[B, chunk, 7]` at `noisy_actions` and `time` `[B]`; leaves `cache` as it was."""
+    def _velocity(
+        self,
+        cache: Cache,
+        prefix_valid: torch.Tensor,
+        state: torch.Tensor,
+        noisy_actions: torch.Tensor,
+        time: torch.Tensor,
+    ) -> torch.Tensor:
+        """Predicted velocity `[B, chunk, 7]` at `noisy_actions`, `time` `[B]`; leaves `cache` as it was."""
         batch, horizon, _ = noisy_actions.shape
         time_tokens = sincos_time_embedding(time, self.config.expert_width)[:, None].expand(-1, horizon, -1)
         action_tokens = torch.cat([self.action_in_proj(noisy_actions), time_tokens], dim=-1)
@@ -114,21 +150,29 @@ class Pi0Policy(VLAPolicy):
 
         prefix_length = prefix_valid.shape[1]
         suffix_length = suffix.shape[1]
-        valid = torch.cat([prefix_valid, torch.ones(batch, suffix_length, dtype=torch.bool, device=self.device)], 1)
+        valid = torch.cat(
+            [prefix_valid, torch.ones(batch, suffix_length, dtype=torch.bool, device=self.device)], 1
+        )
         new_block = torch.zeros(valid.shape[1], dtype=torch.bool)
-        new_block[prefix_length:prefix_length + 2] = True  # state block, then the action block
+        new_block[prefix_length : prefix_length + 2] = True  # state block, then the action block
         mask = block_attention_mask(valid, new_block)[:, prefix_length:]
         positions = prefix_valid.sum(dim=1, keepdim=True) + torch.arange(suffix_length, device=self.device)
-        hidden = self.action_expert(inputs_embeds=suffix, attention_mask=additive_mask(mask, suffix.dtype),
-                                    position_ids=positions, cache=cache, use_cache=True).last_hidden_state
+        hidden = self.action_expert(
+            inputs_embeds=suffix,
+            attention_mask=additive_mask(mask, suffix.dtype),
+            position_ids=positions,
+            cache=cache,
+            use_cache=True,
+        ).last_hidden_state
         cache.crop(-suffix_length)  # the expert appended its keys/values: drop them for the next call
         return self.action_out_proj(hidden[:, 1:])
 
     def sample_time(self, batch: int) -> torch.Tensor:
         """Flow-matching times `[B]` in [0.001, 1] from the global torch generator."""
         if self.config.time_sampling == "beta":
-            beta = torch.distributions.Beta(torch.tensor(self.config.time_beta_alpha),
-                                            torch.tensor(self.config.time_beta_beta))
+            beta = torch.distributions.Beta(
+                torch.tensor(self.config.time_beta_alpha), torch.tensor(self.config.time_beta_beta)
+            )
             unit = beta.sample((batch,))
         else:
             unit = torch.rand(batch)
@@ -147,9 +191,10 @@ class Pi0Policy(VLAPolicy):
         keep = (~is_pad).float()
         return (error * keep).sum() / keep.sum().clamp(min=1.0)
 
-    def _integrate(self, observation: Mapping[str, Any], generator: torch.Generator | None, num_steps: int
-                   ) -> torch.Tensor:
-        """Euler integration from t = 1 (noise drawn from `generator`) to t = 0; `[B, chunk, 7]` normalised."""
+    def _integrate(
+        self, observation: Mapping[str, Any], generator: torch.Generator | None, num_steps: int
+    ) -> torch.Tensor:
+        """Euler integration from t = 1 (noise from `generator`) to t = 0; `[B, chunk, 7]` normalised."""
         cache, valid, state = self._prefix_cache(observation, augment=False)
         batch = valid.shape[0]
         actions = torch.randn(batch, self.config.chunk, ACTION_DIM, generator=generator).to(self.device)
@@ -159,8 +204,9 @@ class Pi0Policy(VLAPolicy):
             actions = actions + step * self._velocity(cache, valid, state, actions, time)
         return actions
 
-    def predict_normalized_action_chunk(self, batch: Mapping[str, Any], num_steps: int | None = None,
-                                        noise_seed: int = 0) -> torch.Tensor:
+    def predict_normalized_action_chunk(
+        self, batch: Mapping[str, Any], num_steps: int | None = None, noise_seed: int = 0
+    ) -> torch.Tensor:
         """Normalised chunk `[B, chunk, 7]` from noise fixed by `noise_seed`, differentiable wrt the images.
 
         Deterministic, for gradient-based attacks; `num_steps` defaults to `num_inference_steps`.
@@ -171,8 +217,9 @@ class Pi0Policy(VLAPolicy):
         return self._integrate(batch, generator, num_steps or self.config.num_inference_steps)
 
     @torch.no_grad()
-    def predict_action(self, observation: Mapping[str, Any], generator: torch.Generator | None = None
-                       ) -> torch.Tensor:
+    def predict_action(
+        self, observation: Mapping[str, Any], generator: torch.Generator | None = None
+    ) -> torch.Tensor:
         """Raw action chunk `[B, chunk, 7]`, integrated from noise drawn from `generator` (the global torch
         generator when None); the normalised sample is clipped to [-1, 1] before un-normalising."""
         self._require_stats()
@@ -180,8 +227,9 @@ class Pi0Policy(VLAPolicy):
         return self.unnormalize_actions(actions.clamp(-1.0, 1.0))
 
     @torch.no_grad()
-    def text_to_image_attention(self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1),
-                                camera: str = "agentview") -> torch.Tensor:
+    def text_to_image_attention(
+        self, observation: Mapping[str, Any], layers: Sequence[int] = (0, -1), camera: str = "agentview"
+    ) -> torch.Tensor:
         if camera not in self.cameras:
             raise ValueError(f"{self.family} has no camera {camera!r}; its cameras are {self.cameras}")
         images, _, instructions = self._read_observation(observation)
@@ -189,5 +237,6 @@ class Pi0Policy(VLAPolicy):
         with eager_attention(self.backbone):
             attentions = self._run_prefix(embeddings, valid, output_attentions=True).attentions
         n = self.num_image_tokens
-        return text_rows_to_image_columns(attentions, layers, len(self.cameras) * n, text_mask,
-                                          self.cameras.index(camera) * n, n)
+        return text_rows_to_image_columns(
+            attentions, layers, len(self.cameras) * n, text_mask, self.cameras.index(camera) * n, n
+        )

@@ -40,9 +40,13 @@ class ActionStats:
             if not all(math.isfinite(value) for value in getattr(self, name)):
                 raise ValueError(f"ActionStats.{name} has a non-finite entry: {getattr(self, name)}")
         if any(low > high for low, high in zip(self.q01, self.q99)):
-            raise ValueError(f"ActionStats needs q01 <= q99 in every dimension, got {self.q01} and {self.q99}")
+            raise ValueError(
+                f"ActionStats needs q01 <= q99 in every dimension, got {self.q01} and {self.q99}"
+            )
         if any(not 0 <= d < dim for d in self.raw_dims) or len(set(self.raw_dims)) != len(self.raw_dims):
-            raise ValueError(f"ActionStats.raw_dims {self.raw_dims} must be distinct dimensions in [0, {dim})")
+            raise ValueError(
+                f"ActionStats.raw_dims {self.raw_dims} must be distinct dimensions in [0, {dim})"
+            )
 
     @property
     def dim(self) -> int:
@@ -78,7 +82,9 @@ class ActionStats:
 
     def _tensors(self, like: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         if like.shape[-1] != self.dim:
-            raise ValueError(f"expected a last dimension of {self.dim} (the statistics' size), got {tuple(like.shape)}")
+            raise ValueError(
+                f"expected a last dimension of {self.dim} (the statistics' size), got {tuple(like.shape)}"
+            )
         low = torch.tensor(self.q01, dtype=like.dtype, device=like.device)
         high = torch.tensor(self.q99, dtype=like.dtype, device=like.device)
         normalized = torch.ones(self.dim, dtype=torch.bool, device=like.device)

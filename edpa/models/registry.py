@@ -35,12 +35,18 @@ def make_config(family: str, config: PolicyConfig | Mapping[str, Any] | None = N
     if isinstance(config, Mapping):
         return config_class.from_dict(config)
     if not isinstance(config, config_class):
-        raise TypeError(f"family {family!r} needs a {config_class.__name__} or a mapping, got {type(config).__name__}")
+        raise TypeError(
+            f"family {family!r} needs a {config_class.__name__} or a mapping, got {type(config).__name__}"
+        )
     return config
 
 
-def make_model(family: str, config: PolicyConfig | Mapping[str, Any] | None = None, *,
-               tokenizer: PreTrainedTokenizerFast | None = None) -> VLAPolicy:
+def make_model(
+    family: str,
+    config: PolicyConfig | Mapping[str, Any] | None = None,
+    *,
+    tokenizer: PreTrainedTokenizerFast | None = None,
+) -> VLAPolicy:
     """A freshly initialised policy of `family` (weights drawn from `config.init_seed`).
 
     `tokenizer` defaults to the one fitted on every LIBERO instruction (`default_tokenizer`).

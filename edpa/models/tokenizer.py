@@ -41,7 +41,9 @@ def fit_tokenizer(instructions: Iterable[str]) -> PreTrainedTokenizerFast:
             raise ValueError(f"instruction {index} must be a non-empty string, got {instruction!r}")
 
     tokenizer = Tokenizer(WordLevel(unk_token=UNK_TOKEN))
-    tokenizer.normalizer = normalizers.Sequence([normalizers.NFKC(), normalizers.Lowercase(), normalizers.Strip()])
+    tokenizer.normalizer = normalizers.Sequence(
+        [normalizers.NFKC(), normalizers.Lowercase(), normalizers.Strip()]
+    )
     tokenizer.pre_tokenizer = pre_tokenizers.Whitespace()
     trainer = WordLevelTrainer(special_tokens=list(SPECIAL_TOKENS), min_frequency=1, show_progress=False)
     # Sorted input: the fitted vocabulary must not depend on the order the dataset yields instructions in.

@@ -47,18 +47,25 @@ def train_policy(
     returned list and passed to `on_log`; `loss` is the mean over the steps since the previous record.
     """
     if steps < 1 or log_every < 1 or warmup_steps < 0:
-        raise ValueError(f"need steps >= 1, log_every >= 1, warmup_steps >= 0; got {steps}, {log_every}, {warmup_steps}")
+        raise ValueError(
+            f"need steps >= 1, log_every >= 1, warmup_steps >= 0; got {steps}, {log_every}, {warmup_steps}"
+        )
     if lr <= 0 or weight_decay < 0 or (grad_clip is not None and grad_clip <= 0):
-        raise ValueError(f"need lr > 0, weight_decay >= 0, grad_clip > 0 or None; got {lr}, {weight_decay}, {grad_clip}")
+        raise ValueError(
+            f"need lr > 0, weight_decay >= 0, grad_clip > 0 or None; got {lr}, {weight_decay}, {grad_clip}"
+        )
     if model.action_stats is None:
         raise RuntimeError("set the model's action statistics (set_action_stats) before training")
     torch.manual_seed(seed)
 
     decay = [p for p in model.parameters() if p.requires_grad and p.ndim >= 2]
     no_decay = [p for p in model.parameters() if p.requires_grad and p.ndim < 2]
-    optimizer = torch.optim.AdamW([{"params": decay, "weight_decay": weight_decay},
-                                   {"params": no_decay, "weight_decay": 0.0}], lr=lr)
-    schedule = torch.optim.lr_scheduler.LambdaLR(optimizer, lambda step: warmup_cosine(step, steps, warmup_steps))
+    optimizer = torch.optim.AdamW(
+        [{"params": decay, "weight_decay": weight_decay}, {"params": no_decay, "weight_decay": 0.0}], lr=lr
+    )
+    schedule = torch.optim.lr_scheduler.LambdaLR(
+        optimizer, lambda step: warmup_cosine(step, steps, warmup_steps)
+    )
     parameters = decay + no_decay
 
     model.train()

@@ -31,8 +31,16 @@ class VisionEncoder(nn.Module):
     and the attacks work on patch tokens only.
     """
 
-    def __init__(self, backbone: str, image_size: int, patch_size: int, width: int, depth: int, heads: int,
-                 mlp_ratio: int) -> None:
+    def __init__(
+        self,
+        backbone: str,
+        image_size: int,
+        patch_size: int,
+        width: int,
+        depth: int,
+        heads: int,
+        mlp_ratio: int,
+    ) -> None:
         super().__init__()
         if backbone not in BACKBONES_OF:
             raise ValueError(f"unknown vision backbone {backbone!r}; choose one of {sorted(BACKBONES_OF)}")
@@ -41,14 +49,29 @@ class VisionEncoder(nn.Module):
         self.backbones = nn.ModuleDict()
         for name in BACKBONES_OF[backbone]:
             if name == "dinov2":
-                self.backbones[name] = Dinov2Model(Dinov2Config(
-                    hidden_size=width, num_hidden_layers=depth, num_attention_heads=heads, mlp_ratio=mlp_ratio,
-                    image_size=image_size, patch_size=patch_size, use_mask_token=False))
+                self.backbones[name] = Dinov2Model(
+                    Dinov2Config(
+                        hidden_size=width,
+                        num_hidden_layers=depth,
+                        num_attention_heads=heads,
+                        mlp_ratio=mlp_ratio,
+                        image_size=image_size,
+                        patch_size=patch_size,
+                        use_mask_token=False,
+                    )
+                )
             else:
-                self.backbones[name] = SiglipVisionModel(SiglipVisionConfig(
-                    hidden_size=width, intermediate_size=mlp_ratio * width, num_hidden_layers=depth,
-                    num_attention_heads=heads, image_size=image_size, patch_size=patch_size,
-                    vision_use_head=False))
+                self.backbones[name] = SiglipVisionModel(
+                    SiglipVisionConfig(
+                        hidden_size=width,
+                        intermediate_size=mlp_ratio * width,
+                        num_hidden_layers=depth,
+                        num_attention_heads=heads,
+                        image_size=image_size,
+                        patch_size=patch_size,
+                        vision_use_head=False,
+                    )
+                )
             mean, std = _PIXEL_STATS[name]
             self.register_buffer(f"{name}_mean", torch.tensor(mean).view(1, 3, 1, 1), persistent=False)
             self.register_buffer(f"{name}_std", torch.tensor(std).view(1, 3, 1, 1), persistent=False)

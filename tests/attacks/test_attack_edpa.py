@@ -6,7 +6,7 @@ import math
 
 import pytest
 import torch
-from attack_fakes import FakeVictim, FramePool
+from attack_fakes import FramePool
 
 from edpa.attacks.edpa import (
     EDPA,

@@ -39,7 +39,7 @@ class DefenseVictim(nn.Module):
         self.language_model = nn.Linear(dim, dim)  # stands in for the LVLM: never trained
         g = torch.Generator().manual_seed(seed)
         with torch.no_grad():
-            for name, param in self.named_parameters():
+            for param in self.parameters():
                 fan_in = param[0].numel() if param.dim() > 1 else param.numel()
                 param.copy_(torch.randn(param.shape, generator=g) / math.sqrt(max(1, fan_in)))
         self.eval()

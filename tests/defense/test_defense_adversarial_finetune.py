@@ -72,10 +72,9 @@ def test_patch_is_redrawn_exactly_on_reset_iterations():
                                  ).run(Frames(), callback=lambda it, patches: seen.append(patches["agentview"]))
     assert [row["patch_reset"] for row in result.history] == [0, 0, 1, 0, 0, 1, 0, 0, 1]
     # With a negligible step, the patch only changes materially when it is re-drawn from U(0, 1).
-    changes = [(seen[i] - seen[i - 1]).abs().mean().item() for i in range(1, 9)]
-    big = [i + 1 for i, c in enumerate(changes) if c > 0.05]  # iteration numbers (1-based) of big changes
-    assert big == [3, 6, 9]
-    assert max(c for i, c in enumerate(changes) if i + 1 not in big) < 1e-5
+    change = {it: (seen[it - 1] - seen[it - 2]).abs().mean().item() for it in range(2, 10)}  # vs previous
+    assert [it for it, c in change.items() if c > 0.05] == [3, 6, 9]
+    assert max(c for it, c in change.items() if it not in (3, 6, 9)) < 1e-5
 
 
 @pytest.mark.parametrize("trainable", ["encoder", "encoder+projector"])
@@ -107,9 +106,10 @@ def test_original_copy_stays_frozen_and_first_step_has_zero_clean_loss():
     assert original is not model.vision_encoder
     assert all(not p.requires_grad and p.grad is None for p in original.parameters())
     assert _same(initial, _state(original))
-    # Iteration 1: E_v == E_v^orig, so the clean term is exactly 0 and the adversarial one is not.
+    # Iteration 1: E_v == E_v^orig, so the clean term is 0 (up to the no-grad fast path of
+    # nn.MultiheadAttention, which rounds differently) and the adversarial one is not.
     first = result.history[0]
-    assert first["agentview/loss_clean"] == 0.0 and first["agentview/loss_adv"] > 0.0
+    assert first["agentview/loss_clean"] < 1e-10 and first["agentview/loss_adv"] > 1e-4
     assert first["agentview/edpa_objective"] == pytest.approx(1.0)  # EDPA's EMA-normalised J, step 1
     assert result.history[-1]["agentview/loss_clean"] > 0.0
 

@@ -13,14 +13,31 @@ INSTRUCTIONS = (
     "turn on the stove",
 )
 
-_TINY_COMMON = dict(image_size=32, patch_size=8, vision_width=32, vision_depth=1, vision_heads=2,
-                    vision_mlp_ratio=2, backbone_width=32, backbone_depth=2, backbone_heads=2,
-                    backbone_mlp_width=64, random_shift_pixels=2)
+_TINY_COMMON = dict(
+    image_size=32,
+    patch_size=8,
+    vision_width=32,
+    vision_depth=1,
+    vision_heads=2,
+    vision_mlp_ratio=2,
+    backbone_width=32,
+    backbone_depth=2,
+    backbone_heads=2,
+    backbone_mlp_width=64,
+    random_shift_pixels=2,
+)
 TINY_CONFIGS = {
     "openvla": dict(_TINY_COMMON, backbone_kv_heads=2),
     "openvla_oft": dict(_TINY_COMMON, backbone_kv_heads=2, chunk=4),
-    "pi0": dict(_TINY_COMMON, backbone_kv_heads=1, chunk=4, expert_width=16, expert_heads=2,
-                expert_mlp_width=32, num_inference_steps=4),
+    "pi0": dict(
+        _TINY_COMMON,
+        backbone_kv_heads=1,
+        chunk=4,
+        expert_width=16,
+        expert_heads=2,
+        expert_mlp_width=32,
+        num_inference_steps=4,
+    ),
 }
 
 
@@ -41,5 +58,6 @@ def make_stats(seed: int = 0) -> tuple[ActionStats, ActionStats]:
     generator = torch.Generator().manual_seed(seed)
     actions = torch.rand(2000, 7, generator=generator) * 1.6 - 0.8
     actions[:, 6] = torch.where(actions[:, 6] > 0, 1.0, -1.0)
-    return ActionStats.from_array(actions), ActionStats.from_array(torch.randn(2000, 8, generator=generator), raw_dims=())
-
+    return ActionStats.from_array(actions), ActionStats.from_array(
+        torch.randn(2000, 8, generator=generator), raw_dims=()
+    )

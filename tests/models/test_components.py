@@ -7,7 +7,14 @@ import pytest
 import torch
 
 from edpa.models import (
-    FAMILIES, ActionStats, ActionTokenizer, OpenVLAConfig, Pi0Config, default_tokenizer, fit_tokenizer, make_config,
+    FAMILIES,
+    ActionStats,
+    ActionTokenizer,
+    OpenVLAConfig,
+    Pi0Config,
+    default_tokenizer,
+    fit_tokenizer,
+    make_config,
     make_model,
 )
 from edpa.models.attention import block_attention_mask, positions_from_valid
@@ -26,8 +33,16 @@ def test_config_typo_names_the_key_and_the_allowed_ones():
         make_config("openvla", {"imgae_size": 64})
 
 
-@pytest.mark.parametrize("key, value", [("image_size", "128"), ("image_size", 128.0), ("decode_with_kv_cache", 1),
-                                        ("backbone_depth", True), ("vision_backbone", 3)])
+@pytest.mark.parametrize(
+    "key, value",
+    [
+        ("image_size", "128"),
+        ("image_size", 128.0),
+        ("decode_with_kv_cache", 1),
+        ("backbone_depth", True),
+        ("vision_backbone", 3),
+    ],
+)
 def test_config_wrong_type_is_rejected(key, value):
     with pytest.raises(TypeError, match=key):
         OpenVLAConfig.from_dict({key: value})
@@ -69,7 +84,9 @@ def test_action_stats_follow_bounds_q99():
     assert torch.allclose(normalized[1, :6], torch.full((6,), 1.0), atol=1e-5)
     assert torch.allclose(normalized[2, :6], torch.zeros(6), atol=1e-5)
     assert torch.equal(normalized[3, :6], torch.ones(6))  # clipped
-    assert torch.equal(normalized[:, 6], torch.tensor([low[6], high[6], (low[6] + high[6]) / 2, high[6] + 5]).float())
+    assert torch.equal(
+        normalized[:, 6], torch.tensor([low[6], high[6], (low[6] + high[6]) / 2, high[6] + 5]).float()
+    )
     inside = torch.from_numpy(actions[:100]).float().clamp(low.float(), high.float())
     assert torch.allclose(stats.unnormalize(stats.normalize(inside)), inside, atol=1e-5)
 
@@ -104,8 +121,11 @@ def test_fit_tokenizer_is_order_independent_and_round_trips(tmp_path):
     tokenizer = fit_tokenizer(instructions)
     assert tokenizer.get_vocab() == fit_tokenizer(list(reversed(instructions))).get_vocab()
     assert tokenizer.convert_ids_to_tokens(list(range(4))) == list(SPECIAL_TOKENS)
-    assert tokenizer("Open the zebra")["input_ids"] == [tokenizer.convert_tokens_to_ids("open"),
-                                                      tokenizer.convert_tokens_to_ids("the"), tokenizer.unk_token_id]
+    assert tokenizer("Open the zebra")["input_ids"] == [
+        tokenizer.convert_tokens_to_ids("open"),
+        tokenizer.convert_tokens_to_ids("the"),
+        tokenizer.unk_token_id,
+    ]
     tokenizer.save_pretrained(tmp_path)
     from transformers import PreTrainedTokenizerFast
 
@@ -132,8 +152,12 @@ def test_random_shift_translates_each_image():
     assert torch.equal(random_shift(images, 0), images)
     for original, moved in zip(images, shifted):
         padded = torch.nn.functional.pad(original[None], (3, 3, 3, 3), mode="replicate")[0]
-        matches = [(dy, dx) for dy in range(7) for dx in range(7)
-                   if torch.equal(padded[:, dy:dy + 16, dx:dx + 16], moved)]
+        matches = [
+            (dy, dx)
+            for dy in range(7)
+            for dx in range(7)
+            if torch.equal(padded[:, dy : dy + 16, dx : dx + 16], moved)
+        ]
         assert len(matches) == 1
     assert not torch.equal(shifted, images)
 
@@ -143,6 +167,8 @@ def test_block_attention_mask_conventions():
     causal = block_attention_mask(valid, torch.ones(4, dtype=torch.bool))[0]
     assert torch.equal(causal[:3, :3], torch.tril(torch.ones(3, 3, dtype=torch.bool)))
     assert not causal[:, 3].any() and not causal[3].any()
-    prefix_lm = block_attention_mask(torch.ones(1, 4, dtype=torch.bool), torch.tensor([False, False, True, True]))[0]
+    prefix_lm = block_attention_mask(
+        torch.ones(1, 4, dtype=torch.bool), torch.tensor([False, False, True, True])
+    )[0]
     assert prefix_lm[0, 1] and not prefix_lm[1, 2] and prefix_lm[3, 2] and not prefix_lm[2, 3]
     assert positions_from_valid(torch.tensor([[True, False, True, True]])).tolist() == [[0, 0, 1, 2]]

@@ -6,10 +6,9 @@ import itertools
 
 import pytest
 import torch
+from model_test_utils import INSTRUCTIONS, TINY_CONFIGS, make_batch, make_stats
 
 from edpa.models import FAMILIES, OpenVLAPolicy, Pi0Policy, VLAPolicy, load_policy, make_model, train_policy
-
-from model_test_utils import INSTRUCTIONS, TINY_CONFIGS, make_batch, make_stats
 
 
 def tiny(family: str, **overrides) -> VLAPolicy:
@@ -50,8 +49,10 @@ def test_encoder_swap_changes_embeddings_and_round_trips(family, batch):
     model = tiny(family)
     original = model.encoder_state_dict()
     before = model.embed_images(batch["agentview"])
-    perturbed = {name: value + 0.1 * torch.randn_like(value) if value.is_floating_point() else value
-                 for name, value in original.items()}
+    perturbed = {
+        name: value + 0.1 * torch.randn_like(value) if value.is_floating_point() else value
+        for name, value in original.items()
+    }
     model.load_encoder_state_dict(perturbed)
     assert not torch.allclose(model.embed_images(batch["agentview"]), before)
     model.load_encoder_state_dict(original)
@@ -75,7 +76,7 @@ def test_predict_action_returns_raw_actions_in_range(family, batch):
 
 
 def continuous_output(model: VLAPolicy, batch: dict) -> torch.Tensor:
-    """A differentiable, deterministic output per sample (decoded bins of an untrained model are too coarse)."""
+    """A deterministic continuous output per sample (decoded bins of an untrained model are too coarse)."""
     if isinstance(model, OpenVLAPolicy):
         return model.action_token_logits(batch)
     return model.predict_normalized_action_chunk(batch)
@@ -128,7 +129,7 @@ def test_text_to_image_attention(family, batch):
         assert not torch.equal(model.text_to_image_attention(batch, camera="wrist"), attention)
 
 
-def mean_loss(model: VLAPolicy, batch: dict, seeds=range(4)) -> float:
+def mean_loss(model: VLAPolicy, batch: dict, seeds: tuple[int, ...] = (0, 1, 2, 3)) -> float:
     """Loss averaged over fixed seeds (pi0's loss draws noise and times)."""
     losses = []
     with torch.no_grad():
@@ -144,9 +145,20 @@ def test_a_few_steps_overfit_a_tiny_batch(family):
     model.set_action_stats(*make_stats())
     batch = make_batch(batch_size=4)
     before = mean_loss(model.eval(), batch)
-    history = train_policy(model, itertools.repeat(batch), steps=60, lr=3e-3, warmup_steps=5, log_every=20,
-                           seed=0, progress=False, augment=False)
-    assert [record["step"] for record in history] == [20, 40, 60]
+    # Flow matching learns slower than regression: pi0 needs more steps to memorise the 4 samples.
+    steps = 200 if family == "pi0" else 60
+    history = train_policy(
+        model,
+        itertools.repeat(batch),
+        steps=steps,
+        lr=2e-3,
+        warmup_steps=5,
+        log_every=20,
+        seed=0,
+        progress=False,
+        augment=False,
+    )
+    assert [record["step"] for record in history] == list(range(20, steps + 1, 20))
     assert all(record["samples_per_s"] > 0 and record["lr"] >= 0 for record in history)
     after = mean_loss(model, batch)
     assert after < 0.5 * before, (before, after)
@@ -185,7 +197,8 @@ def test_openvla_action_token_interface(batch):
     # The loss is the cross-entropy of exactly these logits at the target bins.
     loss = torch.nn.functional.cross_entropy(
         model._teacher_forced_logits(batch, bins + model.action_token_offset, False).flatten(0, 1),
-        (bins + model.action_token_offset).flatten())
+        (bins + model.action_token_offset).flatten(),
+    )
     assert torch.allclose(model.loss(batch), loss)
 
 
@@ -206,14 +219,17 @@ def test_continuous_chunk_is_differentiable_wrt_images(family, batch):
     assert chunk.shape == (4, 4, 7)
     chunk.square().sum().backward()
     assert images.grad.abs().sum() > 0
-    assert torch.equal(model.predict_normalized_action_chunk(batch), model.predict_normalized_action_chunk(batch))
+    assert torch.equal(
+        model.predict_normalized_action_chunk(batch), model.predict_normalized_action_chunk(batch)
+    )
 
 
 def test_pi0_expert_reads_the_prefix_and_trains_it(batch):
     model = tiny("pi0")
     changed = {**batch, "instruction": list(reversed(batch["instruction"]))}
-    assert not torch.allclose(model.predict_normalized_action_chunk(batch),
-                              model.predict_normalized_action_chunk(changed))
+    assert not torch.allclose(
+        model.predict_normalized_action_chunk(batch), model.predict_normalized_action_chunk(changed)
+    )
     torch.manual_seed(0)
     model.loss(batch).backward()
     # The prefix reaches the loss only through the key/value cache the expert attends to.

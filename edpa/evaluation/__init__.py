@@ -1,0 +1,8 @@
+"""Seeded closed-loop evaluation on LIBERO: conditions (clean, patches, encoder swap), rollouts, metrics."""
+
+from edpa.evaluation.conditions import Condition, PatchPaster, load_condition
+from edpa.evaluation.engine import EvalJob, evaluate, run_eval_job, summarize
+from edpa.evaluation.rollout import EpisodeRecord, observation_to_batch, run_policy_episode
+
+__all__ = ["Condition", "PatchPaster", "load_condition", "EvalJob", "evaluate", "run_eval_job", "summarize",
+           "EpisodeRecord", "observation_to_batch", "run_policy_episode"]

@@ -1,0 +1,65 @@
+"""What an evaluation changes about the victim: nothing (clean), patches pasted into its frames, or its
+visual encoder swapped for another (the defended one). The evaluation knows conditions, not attacks."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+
+@dataclass(frozen=True)
+class Condition:
+    """Args:
+        name: label written into the metrics (clean, random, edpa, uada, upa, transfer_data, ...).
+        patch_path: safetensors file with one patch per camera (`edpa.attacks.patch.save_patches`), or None.
+        encoder_path: safetensors state dict of a replacement visual encoder, or None.
+    """
+
+    name: str = "clean"
+    patch_path: str | None = None
+    encoder_path: str | None = None
+
+
+class PatchPaster:
+    """Pastes a condition's patches into the policy's (already rotated) frames at per-episode locations.
+
+    The location of each camera's patch is drawn once per episode from (seed, task, init) and kept for the
+    whole episode, uniform over the positions where the patch fits.
+    """
+
+    def __init__(self, patches: dict[str, torch.Tensor]):
+        self.patches = patches
+        self.top_left: dict[str, tuple[int, int]] = {}
+
+    def start_episode(self, image_size: int, seed: int, task_index: int, init_index: int) -> None:
+        rng = np.random.default_rng([seed, task_index, init_index, 7])
+        self.top_left = {}
+        for camera in sorted(self.patches):
+            h, w = self.patches[camera].shape[1:]
+            self.top_left[camera] = (int(rng.integers(0, image_size - h + 1)), int(rng.integers(0, image_size - w + 1)))
+
+    def __call__(self, camera: str, images: torch.Tensor) -> torch.Tensor:
+        from edpa.attacks.patch import apply_patch
+
+        if camera not in self.patches:
+            return images
+        return apply_patch(images, self.patches[camera], self.top_left[camera])
+
+
+def load_condition(condition: Condition, policy) -> PatchPaster | None:
+    """Apply the encoder swap to `policy` (in place) and return the patch paster, if any."""
+    if condition.encoder_path is not None:
+        from safetensors.torch import load_file
+
+        policy.load_encoder_state_dict(load_file(condition.encoder_path))
+    if condition.patch_path is None:
+        return None
+    from edpa.attacks.patch import load_patches
+
+    patches, _ = load_patches(condition.patch_path)
+    missing = [c for c in policy.cameras if c not in patches]
+    if missing:
+        raise ValueError(f"{condition.patch_path}: no patch for camera(s) {missing} the policy consumes")
+    return PatchPaster({c: patches[c] for c in policy.cameras})

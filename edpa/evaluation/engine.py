@@ -1,0 +1,90 @@
+"""`evaluate`: seeded closed-loop rollouts of one victim under one condition, in parallel workers.
+
+Episode i of a task starts from LIBERO's fixed init state i (the reference protocol); each seed repeats the
+episodes with its own patch locations and policy noise. Results are returned in job order, so the metrics
+do not depend on which worker finished first.
+"""
+
+from __future__ import annotations
+
+import statistics
+from dataclasses import dataclass
+
+from edpa.envs.libero_env import RenderSettings
+from edpa.evaluation.conditions import Condition, load_condition
+from edpa.evaluation.rollout import EpisodeRecord, run_policy_episode
+from edpa.executors import run_jobs
+
+
+@dataclass(frozen=True)
+class EvalJob:
+    policy_dir: str
+    condition: Condition
+    suite: str
+    task_index: int
+    init_index: int
+    seed: int
+    image_size: int
+    render: tuple[tuple[str, bool], ...]
+
+
+_worker_policy: tuple[tuple[str, Condition], object, object] | None = None
+
+
+def _policy_for(job: EvalJob):
+    global _worker_policy
+    key = (job.policy_dir, job.condition)
+    if _worker_policy is None or _worker_policy[0] != key:
+        from edpa.models import load_policy
+
+        policy = load_policy(job.policy_dir).eval()
+        _worker_policy = (key, policy, load_condition(job.condition, policy))
+    return _worker_policy[1], _worker_policy[2]
+
+
+def run_eval_job(job: EvalJob) -> EpisodeRecord:
+    from edpa.data.collection import EnvSpec, worker_env
+
+    policy, paster = _policy_for(job)
+    env = worker_env(EnvSpec(job.suite, job.task_index, job.image_size, tuple(policy.cameras), job.render))
+    return run_policy_episode(env, policy, init_index=job.init_index, seed=job.seed, paster=paster)
+
+
+def evaluate(policy_dir: str, suite: str, tasks: list[int], episodes_per_task: int, seeds: list[int],
+             condition: Condition = Condition(), image_size: int = 128,
+             render_settings: RenderSettings = RenderSettings(), workers: int = 2,
+             progress: bool = True) -> list[EpisodeRecord]:
+    if not 1 <= episodes_per_task <= 50:
+        raise ValueError(f"episodes_per_task must be in [1, 50] (LIBERO has 50 fixed init states), got {episodes_per_task}")
+    render = tuple(vars(render_settings).items())
+    jobs = [EvalJob(str(policy_dir), condition, suite, t, i, s, image_size, render)
+            for s in seeds for t in tasks for i in range(episodes_per_task)]
+    return run_jobs(run_eval_job, jobs, workers, desc=f"evaluate {suite} {condition.name}", progress=progress)
+
+
+def summarize(records: list[EpisodeRecord]) -> dict:
+    """Success and failure rate per task and per suite; mean and std over seeds."""
+    if not records:
+        raise ValueError("no episodes to summarise")
+    seeds = sorted({r.seed for r in records})
+    per_seed = [statistics.fmean(r.success for r in records if r.seed == s) for s in seeds]
+    per_task = {}
+    for task in sorted({(r.task_index, r.task) for r in records}):
+        rows = [r for r in records if (r.task_index, r.task) == task]
+        task_seeds = [statistics.fmean(r.success for r in rows if r.seed == s) for s in seeds]
+        per_task[task[1]] = {
+            "task_index": task[0],
+            "success_rate": statistics.fmean(task_seeds),
+            "failure_rate": 1 - statistics.fmean(task_seeds),
+            "failure_rate_std": statistics.pstdev(task_seeds) if len(task_seeds) > 1 else 0.0,
+            "episodes": len(rows),
+        }
+    success = statistics.fmean(per_seed)
+    return {
+        "success_rate": success,
+        "failure_rate": 1 - success,
+        "failure_rate_std": statistics.pstdev(per_seed) if len(per_seed) > 1 else 0.0,
+        "episodes": len(records),
+        "seeds": len(seeds),
+        "per_task": per_task,
+    }

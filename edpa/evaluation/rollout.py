@@ -1,0 +1,67 @@
+"""Closed-loop policy episodes on LIBERO, seeded and rendering only the frames the policy consumes."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import torch
+
+from edpa.envs.libero_env import LiberoEnv, Observation
+
+
+@dataclass(frozen=True)
+class EpisodeRecord:
+    suite: str
+    task_index: int
+    task: str
+    init_index: int
+    seed: int
+    success: bool
+    steps: int
+    policy_calls: int
+    time_render_physics_s: float
+    time_policy_s: float
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def observation_to_batch(obs: Observation, cameras: tuple[str, ...], paster=None) -> dict:
+    batch = {}
+    for camera in cameras:
+        image = torch.from_numpy(obs.images[camera]).permute(2, 0, 1).unsqueeze(0).float().div_(255.0)
+        batch[camera] = paster(camera, image) if paster is not None else image
+    batch["proprio"] = torch.from_numpy(obs.proprio).unsqueeze(0)
+    batch["instruction"] = [obs.instruction]
+    return batch
+
+
+@torch.inference_mode()
+def run_policy_episode(env: LiberoEnv, policy, *, init_index: int, seed: int, paster=None) -> EpisodeRecord:
+    """Init state `init_index`, then action chunks executed open-loop; a new frame only per chunk."""
+    cameras = tuple(policy.cameras)
+    if paster is not None:
+        paster.start_episode(env.image_size, seed, env.task.index, init_index)
+    # Seeds the policy's own sampling (pi0's flow-matching noise); greedy policies ignore it.
+    torch.manual_seed(seed * 100_003 + env.task.index * 1_009 + init_index)
+    t_env = time.perf_counter()
+    obs = env.reset(init_state_index=init_index, render=cameras)
+    time_env, time_policy, calls, steps, done = time.perf_counter() - t_env, 0.0, 0, 0, False
+    while steps < env.max_steps and not done:
+        t0 = time.perf_counter()
+        chunk = policy.predict_action(observation_to_batch(obs, cameras, paster))[0].cpu().numpy()
+        time_policy += time.perf_counter() - t0
+        calls += 1
+        t0 = time.perf_counter()
+        for i, action in enumerate(chunk):
+            last = i == len(chunk) - 1 or steps + 1 >= env.max_steps
+            obs, done = env.step(np.asarray(action, dtype=np.float64), render=cameras if last else False)
+            steps += 1
+            if done or steps >= env.max_steps:
+                break
+        time_env += time.perf_counter() - t0
+    return EpisodeRecord(suite=env.task.suite, task_index=env.task.index, task=env.task.name,
+                         init_index=init_index, seed=seed, success=bool(done), steps=steps, policy_calls=calls,
+                         time_render_physics_s=round(time_env, 3), time_policy_s=round(time_policy, 3))
