@@ -43,6 +43,10 @@ def _coerce(value: Any, tp: Any, where: str) -> Any:
             return None
         (inner,) = [a for a in args if a is not type(None)]
         return _coerce(value, inner, where)
+    if tp is dict or origin is dict:
+        if not isinstance(value, dict):
+            raise ParamsError(f"{where}: expected a mapping, got {value!r}")
+        return dict(value)
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ParamsError(f"{where}: expected a number, got {value!r}")
@@ -130,12 +134,65 @@ class CollectParams:
         _check(0 <= self.oracle_inits <= 50, "oracle_inits", f"must be in [0, 50], got {self.oracle_inits}")
 
 
+FAMILIES = ("openvla", "openvla_oft", "pi0")
+
+
+@dataclass(frozen=True)
+class OptimizationParams:
+    steps: int  # optimizer steps
+    batch_size: int = 32
+    lr: float = 3e-4
+    warmup_steps: int = 100
+    weight_decay: float = 0.01
+
+    def __post_init__(self):
+        _check(self.steps >= 1, "steps", f"must be >= 1, got {self.steps}")
+        _check(self.batch_size >= 1, "batch_size", f"must be >= 1, got {self.batch_size}")
+        _check(self.lr > 0, "lr", f"must be > 0, got {self.lr}")
+        _check(0 <= self.warmup_steps <= self.steps, "warmup_steps", f"must be in [0, steps], got {self.warmup_steps}")
+
+
+@dataclass(frozen=True)
+class TrainParams:
+    families: list[str] = field(default_factory=lambda: list(FAMILIES))
+    base: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=2000))
+    finetune: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=1000, lr=1e-4))
+    seed: int = 0
+    threads: int = 2  # torch threads; training runs alone, so it takes both cores
+    log_every: int = 50
+    augment: bool = True  # random-shift augmentation of the frames
+    # Per-family overrides of the model config (edpa/models/configuration.py; unknown keys are errors).
+    models: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        for family in self.families:
+            _check(family in FAMILIES, "families", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
+        for family in self.models:
+            _check(family in FAMILIES, "models", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
+        _check(self.threads >= 1, "threads", f"must be >= 1, got {self.threads}")
+
+
+@dataclass(frozen=True)
+class EvaluateParams:
+    episodes_per_task: int = 10  # episode i starts from LIBERO's fixed init state i
+    seeds: list[int] = field(default_factory=lambda: [0])
+    workers: int = 2
+
+    def __post_init__(self):
+        _check(1 <= self.episodes_per_task <= 50, "episodes_per_task",
+               f"must be in [1, 50] (LIBERO has 50 fixed init states), got {self.episodes_per_task}")
+        _check(len(self.seeds) >= 1, "seeds", "must list at least one seed")
+        _check(self.workers >= 1, "workers", f"must be >= 1, got {self.workers}")
+
+
 @dataclass(frozen=True)
 class Params:
     suites: list[str] = field(default_factory=lambda: ["spatial", "object", "goal", "long"])
     tasks: list[int] = field(default_factory=lambda: [0, 1, 2])  # task indices used in every suite, everywhere
     env: EnvParams = field(default_factory=EnvParams)
     collect: CollectParams = field(default_factory=CollectParams)
+    train: TrainParams = field(default_factory=TrainParams)
+    evaluate: EvaluateParams = field(default_factory=EvaluateParams)
 
     def __post_init__(self):
         from edpa.envs.suites import SUITES

@@ -40,23 +40,26 @@ class GraspPlan:
     clearance: float  # smallest distance (m) of an obstacle point to the swept fingers
 
 
-def sample_geom_points(scene: Scene, geom_ids, per_axis: int = 4) -> np.ndarray:
-    """Points filling each collision box (all LIBERO object collision geoms are boxes)."""
+def sample_geom_points(scene: Scene, geom_ids, spacing: float = 0.01, max_per_axis: int = 40) -> np.ndarray:
+    """Points filling each collision geom's box at ~``spacing`` (LIBERO objects are all boxes;
+    spheres, capsules and cylinders use their bounding box, meshes their vertices)."""
     model, data = scene.model, scene.data
-    grid = np.linspace(-1.0, 1.0, per_axis)
-    unit = np.array(np.meshgrid(grid, grid, grid)).reshape(3, -1).T
     chunks = []
     for gid in geom_ids:
-        if model.geom_type[gid] == 0:  # plane (floor): handled as the support height instead
+        gtype = model.geom_type[gid]
+        if gtype == 0:  # plane (floor): handled as the support height instead
             continue
-        half = model.geom_size[gid][:3].copy()
-        if model.geom_type[gid] in (2, 3, 5):  # sphere, capsule, cylinder: use bounding box
-            half = np.array([half[0], half[0], half[1] if model.geom_type[gid] != 2 else half[0]])
-        if model.geom_type[gid] == 7:  # mesh: its vertices
+        if gtype == 7:  # mesh: its vertices
             chunks.append(scene.geom_points([gid]))
             continue
+        half = model.geom_size[gid][:3].copy()
+        if gtype in (2, 3, 5):  # sphere, capsule, cylinder
+            half = np.array([half[0], half[0], half[0] if gtype == 2 else half[1]])
+        counts = np.clip(np.ceil(2 * half / spacing).astype(int) + 1, 2, max_per_axis)
+        axes = [np.linspace(-h, h, n) for h, n in zip(half, counts)]
+        local = np.array(np.meshgrid(*axes, indexing="ij")).reshape(3, -1).T
         mat = data.geom_xmat[gid].reshape(3, 3)
-        chunks.append(data.geom_xpos[gid] + (unit * half) @ mat.T)
+        chunks.append(data.geom_xpos[gid] + local @ mat.T)
     return np.concatenate(chunks, axis=0) if chunks else np.zeros((0, 3))
 
 
@@ -130,7 +133,7 @@ def plan_grasps(
     support_z: float | None = None,
 ) -> list[GraspPlan]:
     """Grasp candidates for object ``name``, best first (fewest collisions, then preferences)."""
-    own = sample_geom_points(scene, object_geom_ids(scene, name), per_axis=5)
+    own = sample_geom_points(scene, object_geom_ids(scene, name), spacing=0.006)
     others = obstacle_points(scene, exclude=(name,))
     bottom, top = own[:, 2].min(), own[:, 2].max()
     floor = bottom if support_z is None else support_z

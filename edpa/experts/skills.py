@@ -85,6 +85,7 @@ class SkillContext:
         max_steps: int = 60,
         speed: float = 1.0,
         orientation: np.ndarray | None = None,
+        stall_steps: int = 8,
     ):
         """Servo the gripper to a pose; returns True once within tolerance, False on timeout.
 
@@ -97,12 +98,19 @@ class SkillContext:
         if orientation is None:
             target_yaw = self.eef_yaw() if yaw is None else self.yaw_toward(yaw)
             orientation = down_orientation(target_yaw)
+        recent: list[np.ndarray] = []  # (x, y, z, angle error) per step
         for _ in range(max_steps):
             pos, mat = self.scene.eef_pos(), self.scene.eef_mat()
             pos_err = np.linalg.norm(target_pos - pos)
             ang_err = np.linalg.norm(rotation_error(orientation, mat))
             if pos_err < pos_tol and ang_err < yaw_tol:
                 return True
+            # Blocked (resting on something): stop pushing, let the caller decide.
+            recent.append(np.append(pos, ang_err))
+            if len(recent) > stall_steps:
+                moved = recent[-1] - recent[-1 - stall_steps]
+                if np.linalg.norm(moved[:3]) < 0.0015 and abs(moved[3]) < 0.01:
+                    return False
             action = self.servo.action(pos, mat, target_pos, orientation, self.gripper, max_translation=speed)
             yield from self.step(action)
         return False

@@ -21,13 +21,8 @@ def random_shift(
         raise ValueError(f"max_shift must be >= 0, got {max_shift}")
     if max_shift == 0:
         return images
-    batch, channels, height, width = images.shape
+    height, width = images.shape[-2:]
     padded = F.pad(images, (max_shift, max_shift, max_shift, max_shift), mode="replicate")
-    offsets = torch.randint(0, 2 * max_shift + 1, (2, batch), generator=generator, device="cpu").to(
-        images.device
-    )
-    rows = offsets[0][:, None] + torch.arange(height, device=images.device)  # [B, H]
-    cols = offsets[1][:, None] + torch.arange(width, device=images.device)  # [B, W]
-    batch_index = torch.arange(batch, device=images.device)[:, None, None, None]
-    channel_index = torch.arange(channels, device=images.device)[None, :, None, None]
-    return padded[batch_index, channel_index, rows[:, None, :, None], cols[:, None, None, :]]
+    offsets = torch.randint(0, 2 * max_shift + 1, (images.shape[0], 2), generator=generator).tolist()
+    # One slice per image: far cheaper on CPU than a gather with broadcast index tensors.
+    return torch.stack([image[:, dy : dy + height, dx : dx + width] for image, (dy, dx) in zip(padded, offsets)])

@@ -1,0 +1,47 @@
+"""Stage evaluate@<family>-<suite>-<condition>: seeded closed-loop LIBERO rollouts of one victim.
+
+    python stages/evaluate.py <family> <suite> [--condition clean] [--policy DIR] [--patch FILE] [--encoder FILE]
+
+Writes reports/metrics/eval/<name>.json (success and failure rate per task and suite, mean and std over
+seeds) and reports/eval/<name>.episodes.json (one record per episode).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+import typer
+
+from _common import load_params, one_line_errors
+from edpa.envs import check_suite
+from edpa.envs.libero_env import RenderSettings
+from edpa.evaluation import Condition, evaluate, summarize
+from edpa.io import write_json
+
+
+@one_line_errors
+def main(family: str, suite: str, condition: str = "clean", policy: Path | None = None,
+         patch: Path | None = None, encoder: Path | None = None, defended: bool = False, name: str | None = None,
+         params: Path = Path("params.yaml"), models: Path = Path("models"),
+         metrics_dir: Path = Path("reports/metrics/eval"), episodes_dir: Path = Path("reports/eval")) -> None:
+    p = load_params(params)
+    check_suite(suite)
+    policy_dir = policy or models / "victims" / (f"{family}-all" if family == "pi0" else f"{family}-{suite}")
+    name = name or f"{family}-{suite}-{condition}"
+    started = time.perf_counter()
+    records = evaluate(str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,
+                       Condition(condition, str(patch) if patch else None, str(encoder) if encoder else None),
+                       image_size=p.env.image_size, render_settings=RenderSettings(**dataclasses.asdict(p.env.render)),
+                       workers=p.evaluate.workers)
+    summary = summarize(records)
+    write_json(episodes_dir / f"{name}.episodes.json", [r.to_dict() for r in records])
+    write_json(metrics_dir / f"{name}.json", {
+        "family": family, "suite": suite, "condition": condition, "defended": defended,
+        **summary, "wall_time_s": round(time.perf_counter() - started, 1),
+    })
+
+
+if __name__ == "__main__":
+    typer.run(main)

@@ -1,0 +1,82 @@
+"""Stages train_base@<family> and finetune@<family>-<suite>: victims trained on the scripted demos.
+
+    python stages/train.py base <family>              -> models/base/<family>/
+    python stages/train.py finetune <family> <suite>  -> models/victims/<family>-<suite>/  (suite "all" = every suite)
+
+The base model is the analogue of a pretrained checkpoint (all suites' demos); the fine-tune starts from it
+on one suite's demos (pi0: one fine-tune on all suites, as the paper's pi0).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import typer
+
+from _common import ParamsError, load_params, one_line_errors
+from edpa.data import DemoDataset, demo_path
+from edpa.envs import check_suite, get_task
+from edpa.io import atomic_path, write_json
+
+
+def demo_files(root: Path, suites: list[str], tasks: list[int]) -> list[Path]:
+    return [demo_path(root, s, get_task(s, t).name) for s in suites for t in tasks]
+
+
+@one_line_errors
+def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Path = Path("params.yaml"),
+         demos: Path = Path("data/demos"), models: Path = Path("models"),
+         metrics_dir: Path = Path("reports/metrics/train"), plots_dir: Path = Path("reports/plots/train")) -> None:
+    from edpa.models import ActionStats, load_policy, make_model, train_policy
+
+    p = load_params(params)
+    if kind not in ("base", "finetune"):
+        raise ParamsError(f"stage kind must be 'base' or 'finetune', got {kind!r}")
+    if family not in p.train.families:
+        raise ParamsError(f"train.families: family {family!r} not listed (listed: {', '.join(p.train.families)})")
+    suites = p.suites if suite == "all" else [check_suite(suite)]
+    torch.set_num_threads(p.train.threads)
+    name = family if kind == "base" else f"{family}-{suite}"
+    out_dir = models / ("base" if kind == "base" else "victims") / name
+    optimization = p.train.base if kind == "base" else p.train.finetune
+
+    if kind == "base":
+        policy = make_model(family, {"image_size": p.env.image_size, **p.train.models.get(family, {})})
+    else:
+        policy = load_policy(models / "base" / family)
+    dataset = DemoDataset(demo_files(demos, suites, p.tasks), cameras=tuple(policy.cameras), chunk=policy.chunk,
+                          image_size=p.env.image_size)
+    if kind == "base":
+        # q01/q99 normalisation statistics of the base's training data, kept by its fine-tunes (as OpenVLA).
+        policy.set_action_stats(ActionStats.from_array(dataset.actions), ActionStats.from_array(dataset.proprio, raw_dims=()))
+    started = time.perf_counter()
+    history = train_policy(policy, dataset.iterate_batches(optimization.batch_size, seed=p.train.seed),
+                           steps=optimization.steps, lr=optimization.lr, weight_decay=optimization.weight_decay,
+                           warmup_steps=optimization.warmup_steps, seed=p.train.seed, log_every=p.train.log_every,
+                           augment=p.train.augment)
+    wall = time.perf_counter() - started
+    with atomic_path(out_dir) as tmp:
+        policy.save(tmp)
+    with atomic_path(plots_dir / f"{kind}-{name}.csv") as tmp:
+        with tmp.open("w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(history[0]))
+            writer.writeheader()
+            writer.writerows(history)
+    write_json(metrics_dir / f"{kind}-{name}.json", {
+        "family": family, "kind": kind, "suites": suites, "steps": optimization.steps,
+        "batch_size": optimization.batch_size, "samples": optimization.steps * optimization.batch_size,
+        "demo_frames": len(dataset), "episodes": dataset.num_episodes,
+        "final_loss": float(np.mean([h["loss"] for h in history[-3:]])),
+        "parameters": sum(t.numel() for t in policy.parameters()),
+        "wall_time_s": round(wall, 1), "samples_per_s": round(optimization.steps * optimization.batch_size / wall, 1),
+        "threads": p.train.threads,
+    })
+
+
+if __name__ == "__main__":
+    typer.run(main)
