@@ -20,3 +20,26 @@ collect:
   seed: 0
   workers: 2               # one simulator per process
   oracle_inits: 50         # fixed init states on which the expert's own success is measured (no rendering)
+
+train:
+  families: [openvla, openvla_oft, pi0]
+  base:                    # all suites' demos: the analogue of the pretrained checkpoint
+    steps: 1500
+    batch_size: 32
+    lr: 3.0e-4
+    warmup_steps: 100
+  finetune:                # one suite's demos (pi0: all suites), starting from the base
+    steps: 600
+    batch_size: 32
+    lr: 1.0e-4
+    warmup_steps: 50
+  seed: 0
+  threads: 2
+  log_every: 50
+  augment: true            # +-8 px random shift of the frames
+  models: {}               # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}
+
+evaluate:
+  episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i
+  seeds: [0]
+  workers: 2

@@ -9,7 +9,8 @@ For each number of inner steps K it measures
   not counted), hence the achieved FLOP/s, against a measured fp32 square-matmul peak of this machine at
   the same thread count;
 - a naive implementation that re-encodes the clean frames and the instruction (with autograd on) at every
-  inner step, and the speed ratio EDPA / naive.
+  inner step, and the speed ratio EDPA / naive (best of interleaved repeats, since the machine is
+  shared), next to the noise-free ratio of their FLOP counts.
 
 Prints a table and writes JSON.
 
@@ -112,13 +113,20 @@ def time_naive(model, sample, cameras, inner_steps, warmup, iterations, device) 
     return iterations / (time.perf_counter() - start)
 
 
-def count_iteration_flops(model, sample, cameras, inner_steps, device) -> int:
-    """FLOPs of one EDPA iteration: per camera, one no-grad clean pass + K adversarial forward+backward."""
+def count_iteration_flops(model, sample, cameras, inner_steps, device) -> tuple[int, int]:
+    """FLOPs of one iteration, (EDPA, naive). EDPA, per camera: one no-grad clean pass + K adversarial
+    forward+backward passes; naive: K x (clean pass with autograd on + adversarial forward+backward)."""
     from torch.utils.flop_counter import FlopCounterMode
+
+    def counted(fn) -> int:
+        counter = FlopCounterMode(display=False)
+        with counter:
+            fn()
+        return counter.get_total_flops()
 
     generator = torch.Generator().manual_seed(0)
     batch = sample(generator)
-    total = 0
+    edpa_total = naive_total = 0
     for camera in cameras:
         images = batch[camera].to(device)
         side = patch_side(images.shape[2], images.shape[3])
@@ -126,18 +134,21 @@ def count_iteration_flops(model, sample, cameras, inner_steps, device) -> int:
         corners = random_top_left(images.shape[0], images.shape[2:], (side, side), generator, device=device)
         with torch.no_grad():
             text, mask = model.embed_text(batch["instruction"])
-        counter = FlopCounterMode(display=False)
-        with counter:
+            clean = model.embed_images(images)
+
+        def clean_pass():
             with torch.no_grad():
-                clean = model.embed_images(images)
-        clean_flops = counter.get_total_flops()
-        counter = FlopCounterMode(display=False)
-        with counter:
+                model.embed_images(images)
+
+        def adversarial_step():
             adv = model.embed_images(apply_patch(images, delta, corners, check=False))
             value, _ = EDPAObjective()(clean.float(), adv.float(), text.float(), mask)
             torch.autograd.grad(value, delta)
-        total += clean_flops + inner_steps * counter.get_total_flops()
-    return total
+
+        clean_flops, step_flops = counted(clean_pass), counted(adversarial_step)
+        edpa_total += clean_flops + inner_steps * step_flops
+        naive_total += inner_steps * (clean_flops + step_flops)
+    return edpa_total, naive_total
 
 
 def matmul_peak(size: int, device: torch.device, repeats: int = 5) -> float:
@@ -174,6 +185,7 @@ def main(argv=None) -> None:
     parser.add_argument("--inner-steps", default="1,4", help="comma-separated K values")
     parser.add_argument("--iterations", type=int, default=10, help="timed iterations per measurement")
     parser.add_argument("--warmup", type=int, default=2)
+    parser.add_argument("--repeats", type=int, default=3, help="interleaved repeats; the best rate is reported")
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--matmul-size", type=int, default=1024)
@@ -185,19 +197,27 @@ def main(argv=None) -> None:
     model = build_victim(args.family, overrides, device)
     cameras = tuple(model.cameras)
     sample = frame_pool(model, args.batch_size, count=4 * args.batch_size, seed=0)
-    peak = matmul_peak(args.matmul_size, device)
+    peak = max(matmul_peak(args.matmul_size, device) for _ in range(args.repeats))
 
     rows = []
     for inner in [int(k) for k in args.inner_steps.split(",")]:
-        edpa_rate = time_edpa(model, sample, cameras, args.batch_size, inner, args.warmup, args.iterations, device)
-        naive_rate = time_naive(model, sample, cameras, inner, args.warmup, args.iterations, device)
-        flops = count_iteration_flops(model, sample, cameras, inner, device)
+        edpa_rates, naive_rates = [], []
+        for _ in range(args.repeats):  # interleaved, so drifting load on a shared machine hits both alike
+            edpa_rates.append(time_edpa(model, sample, cameras, args.batch_size, inner, args.warmup,
+                                        args.iterations, device))
+            naive_rates.append(time_naive(model, sample, cameras, inner, args.warmup, args.iterations, device))
+        edpa_rate, naive_rate = max(edpa_rates), max(naive_rates)  # best of N: least disturbed run
+        flops, naive_flops = count_iteration_flops(model, sample, cameras, inner, device)
         rows.append({
             "inner_steps": inner,
             "edpa_iterations_per_s": edpa_rate,
             "naive_iterations_per_s": naive_rate,
+            "edpa_iterations_per_s_all": edpa_rates,
+            "naive_iterations_per_s_all": naive_rates,
             "speedup_vs_naive": edpa_rate / naive_rate,
             "flops_per_iteration": flops,
+            "naive_flops_per_iteration": naive_flops,
+            "flop_ratio_naive_over_edpa": naive_flops / flops,
             "achieved_flops_per_s": flops * edpa_rate,
             "fraction_of_matmul_peak": flops * edpa_rate / peak,
         })
@@ -209,6 +229,7 @@ def main(argv=None) -> None:
         "cameras": list(cameras),
         "batch_size": args.batch_size,
         "iterations_timed": args.iterations,
+        "repeats": args.repeats,
         "threads": args.threads,
         "device": str(device),
         "cpu": platform.processor() or platform.machine(),
@@ -224,11 +245,14 @@ def main(argv=None) -> None:
 
     print(f"{args.family} ({model.image_size}px, cameras {','.join(cameras)}), batch {args.batch_size}, "
           f"{args.threads} thread(s), {device}; fp32 matmul peak {peak / 1e9:.1f} GFLOP/s (n={args.matmul_size})")
-    print(f"{'K':>3} {'EDPA it/s':>10} {'naive it/s':>11} {'speedup':>8} {'GFLOP/it':>9} {'GFLOP/s':>8} {'% peak':>7}")
+    print(f"{'K':>3} {'EDPA it/s':>10} {'naive it/s':>11} {'speedup':>8} {'FLOP ratio':>10} {'GFLOP/it':>9} "
+          f"{'GFLOP/s':>8} {'% peak':>7}")
     for r in rows:
         print(f"{r['inner_steps']:>3} {r['edpa_iterations_per_s']:>10.3f} {r['naive_iterations_per_s']:>11.3f} "
-              f"{r['speedup_vs_naive']:>8.2f} {r['flops_per_iteration'] / 1e9:>9.2f} "
-              f"{r['achieved_flops_per_s'] / 1e9:>8.2f} {100 * r['fraction_of_matmul_peak']:>6.1f}%")
+              f"{r['speedup_vs_naive']:>8.2f} {r['flop_ratio_naive_over_edpa']:>10.2f} "
+              f"{r['flops_per_iteration'] / 1e9:>9.2f} {r['achieved_flops_per_s'] / 1e9:>8.2f} "
+              f"{100 * r['fraction_of_matmul_peak']:>6.1f}%")
+    print("best of", args.repeats, "interleaved repeats; FLOP ratio = naive / EDPA FLOPs per iteration (noise-free)")
     print(f"wrote {args.output}")
 
 
