@@ -12,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import io
 import os
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -121,6 +122,9 @@ class LiberoEnv:
         self._configured_context = None
         self.raw_obs: dict = {}
         self.steps = 0
+        # Cumulative wall time, for the throughput benchmarks (where a rollout's time goes).
+        self.time_physics_s = 0.0
+        self.time_render_s = 0.0
 
     @property
     def instruction(self) -> str:
@@ -166,7 +170,9 @@ class LiberoEnv:
         action = np.asarray(action, dtype=np.float64)
         if action.shape != (7,) or not np.all(np.isfinite(action)):
             raise ValueError(f"action must be 7 finite numbers, got shape {action.shape}")
+        start = time.perf_counter()
         self.raw_obs, _, done, _ = self.raw.step(np.clip(action, -1.0, 1.0))
+        self.time_physics_s += time.perf_counter() - start
         self.steps += 1
         return self.observe(render), bool(done)
 
@@ -185,13 +191,16 @@ class LiberoEnv:
         missing = [c for c in cameras if c not in self.cameras]
         if missing:
             raise UnknownCameraError(f"camera(s) {missing} not enabled for this env (enabled: {self.cameras})")
+        start = time.perf_counter()
         self._apply_render_settings()
         sim = self.raw.env.sim
         self._make_current()
-        return {
+        frames = {
             c: sim.render(camera_name=CAMERAS[c], width=self.image_size, height=self.image_size)
             for c in cameras
         }
+        self.time_render_s += time.perf_counter() - start
+        return frames
 
     def _render_context(self):
         return getattr(getattr(self.raw.env, "sim", None), "_render_context_offscreen", None)

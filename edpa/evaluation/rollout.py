@@ -21,7 +21,8 @@ class EpisodeRecord:
     success: bool
     steps: int
     policy_calls: int
-    time_render_physics_s: float
+    time_physics_s: float
+    time_render_s: float
     time_policy_s: float
 
     def to_dict(self) -> dict:
@@ -46,22 +47,21 @@ def run_policy_episode(env: LiberoEnv, policy, *, init_index: int, seed: int, pa
         paster.start_episode(env.image_size, seed, env.task.index, init_index)
     # Seeds the policy's own sampling (pi0's flow-matching noise); greedy policies ignore it.
     torch.manual_seed(seed * 100_003 + env.task.index * 1_009 + init_index)
-    t_env = time.perf_counter()
+    physics0, render0 = env.time_physics_s, env.time_render_s
     obs = env.reset(init_state_index=init_index, render=cameras)
-    time_env, time_policy, calls, steps, done = time.perf_counter() - t_env, 0.0, 0, 0, False
+    time_policy, calls, steps, done = 0.0, 0, 0, False
     while steps < env.max_steps and not done:
         t0 = time.perf_counter()
         chunk = policy.predict_action(observation_to_batch(obs, cameras, paster))[0].cpu().numpy()
         time_policy += time.perf_counter() - t0
         calls += 1
-        t0 = time.perf_counter()
         for i, action in enumerate(chunk):
             last = i == len(chunk) - 1 or steps + 1 >= env.max_steps
             obs, done = env.step(np.asarray(action, dtype=np.float64), render=cameras if last else False)
             steps += 1
             if done or steps >= env.max_steps:
                 break
-        time_env += time.perf_counter() - t0
     return EpisodeRecord(suite=env.task.suite, task_index=env.task.index, task=env.task.name,
                          init_index=init_index, seed=seed, success=bool(done), steps=steps, policy_calls=calls,
-                         time_render_physics_s=round(time_env, 3), time_policy_s=round(time_policy, 3))
+                         time_physics_s=round(env.time_physics_s - physics0, 3),
+                         time_render_s=round(env.time_render_s - render0, 3), time_policy_s=round(time_policy, 3))

@@ -1,0 +1,82 @@
+"""Episodes per minute of `evaluate` per victim family with 1 and 2 workers, and where the time goes.
+
+Uses freshly initialised default-config victims (throughput does not depend on the weights, and an untrained
+policy runs every episode to the step limit, as an attacked episode does). Prints a table, writes JSON.
+
+    python benchmarks/rollout_throughput.py --suite spatial --episodes 4
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+from edpa.data.dataset import DemoDataset  # noqa: F401  (import cost out of the timed region)
+from edpa.evaluation import evaluate
+from edpa.models import FAMILIES, ActionStats, make_model
+
+
+def save_untrained(family: str, root: Path) -> Path:
+    import numpy as np
+
+    policy = make_model(family)
+    rng = np.random.default_rng(0)
+    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (256, 7))),
+                            ActionStats.from_array(rng.normal(size=(256, 8)), raw_dims=()))
+    policy.save(root / family)
+    return root / family
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suite", default="spatial")
+    parser.add_argument("--episodes", type=int, default=4, help="episodes per worker setting (task 0, inits 0..)")
+    parser.add_argument("--families", default=",".join(FAMILIES))
+    parser.add_argument("--out", default="reports/benchmarks/rollout_throughput.json")
+    args = parser.parse_args()
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for family in args.families.split(","):
+            policy_dir = save_untrained(family, Path(tmp))
+            per_workers = {}
+            for workers in (1, 2):
+                start = time.perf_counter()
+                records = evaluate(str(policy_dir), args.suite, [0], args.episodes, [0], workers=workers,
+                                   progress=False)
+                minutes = (time.perf_counter() - start) / 60
+                per_workers[workers] = {
+                    "episodes_per_min": len(records) / minutes,
+                    "steps": sum(r.steps for r in records),
+                    "physics_s": sum(r.time_physics_s for r in records),
+                    "render_s": sum(r.time_render_s for r in records),
+                    "policy_s": sum(r.time_policy_s for r in records),
+                    "policy_calls": sum(r.policy_calls for r in records),
+                }
+            one, two = per_workers[1], per_workers[2]
+            busy = one["physics_s"] + one["render_s"] + one["policy_s"]
+            rows.append({
+                "family": family, "workers_1": one, "workers_2": two,
+                "speedup_2_workers": two["episodes_per_min"] / one["episodes_per_min"],
+                "parallel_efficiency": two["episodes_per_min"] / one["episodes_per_min"] / 2,
+                "share_physics": one["physics_s"] / busy, "share_render": one["render_s"] / busy,
+                "share_policy": one["policy_s"] / busy,
+            })
+    print(f"{'family':12s} {'ep/min 1w':>9s} {'ep/min 2w':>9s} {'speedup':>8s} {'physics':>8s} {'render':>7s} {'policy':>7s}")
+    for r in rows:
+        print(f"{r['family']:12s} {r['workers_1']['episodes_per_min']:9.2f} {r['workers_2']['episodes_per_min']:9.2f} "
+              f"{r['speedup_2_workers']:7.2f}x {r['share_physics']:8.0%} {r['share_render']:7.0%} {r['share_policy']:7.0%}")
+    result = {"suite": args.suite, "episodes": args.episodes, "target_speedup_2_workers": 1.7,
+              "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores", "rows": rows}
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()
