@@ -21,6 +21,7 @@ class EpisodeRecord:
     success: bool
     steps: int
     policy_calls: int
+    final_eef_pos: tuple[float, float, float]  # where the arm ended: a cheap determinism witness
     time_physics_s: float
     time_render_s: float
     time_policy_s: float
@@ -63,5 +64,6 @@ def run_policy_episode(env: LiberoEnv, policy, *, init_index: int, seed: int, pa
                 break
     return EpisodeRecord(suite=env.task.suite, task_index=env.task.index, task=env.task.name,
                          init_index=init_index, seed=seed, success=bool(done), steps=steps, policy_calls=calls,
+                         final_eef_pos=tuple(round(float(v), 6) for v in env.raw_obs["robot0_eef_pos"]),
                          time_physics_s=round(env.time_physics_s - physics0, 3),
                          time_render_s=round(env.time_render_s - render0, 3), time_policy_s=round(time_policy, 3))
