@@ -43,3 +43,5 @@ evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i
   seeds: [0]
   workers: 2
+  executor: local          # or ray: the same episodes as Ray tasks (README: running on a cluster)
+  ray_address: null        # null = a local Ray with `workers` CPUs; "auto" joins this machine's cluster

@@ -177,8 +177,11 @@ class EvaluateParams:
     episodes_per_task: int = 10  # episode i starts from LIBERO's fixed init state i
     seeds: list[int] = field(default_factory=lambda: [0])
     workers: int = 2
+    executor: str = "local"  # "local" worker processes, or "ray" tasks (see README: running on a cluster)
+    ray_address: str | None = None  # None: a local Ray started by the stage; "auto" or "ray://host:10001"
 
     def __post_init__(self):
+        _check(self.executor in ("local", "ray"), "executor", f"must be local or ray, got {self.executor!r}")
         _check(1 <= self.episodes_per_task <= 50, "episodes_per_task",
                f"must be in [1, 50] (LIBERO has 50 fixed init states), got {self.episodes_per_task}")
         _check(len(self.seeds) >= 1, "seeds", "must list at least one seed")

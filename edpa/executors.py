@@ -1,5 +1,7 @@
 """Run independent jobs (episodes) in worker processes, one simulator per process.
 
+Two executors run the same job function: `local` (spawned worker processes on this machine) and `ray`
+(Ray tasks on whatever cluster `ray.init(address=...)` reaches; a local Ray when no address is given).
 Results come back in job order whatever order workers finish in, so metrics do not depend on scheduling.
 """
 
@@ -31,12 +33,30 @@ def _call(payload):
     return index, fn(job)
 
 
+EXECUTORS = ("local", "ray")
+
+WORKER_ENV = {"LP_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+
+
+def _ray_call(fn, job):
+    _init_worker()
+    return fn(job)
+
+
 def run_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], workers: int = 1, desc: str = "",
-             progress: bool = True) -> list:
-    """`[fn(job) for job in jobs]`, spread over `workers` spawned processes (`fn` must be importable)."""
+             progress: bool = True, executor: str = "local", ray_address: str | None = None) -> list:
+    """`[fn(job) for job in jobs]`, spread over `workers` processes (`fn` must be importable).
+
+    executor "ray": each job is a Ray task needing one CPU; `ray_address` is passed to `ray.init` (None
+    starts a local Ray with `workers` CPUs; "auto" joins the cluster this machine belongs to).
+    """
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
     results: list = [None] * len(jobs)
     bar = tqdm(total=len(jobs), desc=desc, disable=not progress, dynamic_ncols=True)
-    if workers <= 1 or len(jobs) <= 1:
+    if executor == "ray":
+        _run_on_ray(fn, jobs, workers, ray_address, results, bar)
+    elif workers <= 1 or len(jobs) <= 1:
         _init_worker()
         for i, job in enumerate(jobs):
             results[i] = fn(job)
@@ -49,3 +69,25 @@ def run_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], workers: int = 1, de
                 bar.update()
     bar.close()
     return results
+
+
+def _run_on_ray(fn, jobs, workers, address, results, bar) -> None:
+    import ray
+
+    started_here = not ray.is_initialized()
+    if started_here:
+        kwargs = {"address": address} if address else {"num_cpus": workers}
+        ray.init(**kwargs, include_dashboard=False, log_to_driver=False, configure_logging=False,
+                 runtime_env={"env_vars": WORKER_ENV})
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=0)(_ray_call)
+        fn_ref = ray.put(fn)
+        pending = {remote.remote(fn_ref, job): i for i, job in enumerate(jobs)}
+        while pending:
+            done, _ = ray.wait(list(pending), num_returns=1)
+            for ref in done:
+                results[pending.pop(ref)] = ray.get(ref)
+                bar.update()
+    finally:
+        if started_here:
+            ray.shutdown()

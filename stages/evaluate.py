@@ -34,7 +34,8 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
     records = evaluate(str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,
                        Condition(condition, str(patch) if patch else None, str(encoder) if encoder else None),
                        image_size=p.env.image_size, render_settings=RenderSettings(**dataclasses.asdict(p.env.render)),
-                       workers=p.evaluate.workers)
+                       workers=p.evaluate.workers, executor=p.evaluate.executor,
+                       ray_address=p.evaluate.ray_address)
     summary = summarize(records)
     write_json(episodes_dir / f"{name}.episodes.json", [r.to_dict() for r in records])
     write_json(metrics_dir / f"{name}.json", {

@@ -286,16 +286,6 @@ def edpa_inner_steps(
 # ---------------------------------------------------------------------------------------------- attack
 
 
-def _check_text_embedding(text, mask, batch: int, dim: int):
-    if not (isinstance(text, torch.Tensor) and isinstance(mask, torch.Tensor)):
-        raise TypeError("embed_text must return (Tensor[B, M, d], BoolTensor[B, M])")
-    if text.dim() != 3 or text.shape[0] != batch or text.shape[2] != dim or mask.shape != text.shape[:2]:
-        raise ValueError(
-            f"embed_text returned {tuple(text.shape)} / mask {tuple(mask.shape)}; expected [{batch}, M, {dim}] "
-            f"and [{batch}, M]"
-        )
-
-
 class EDPA:
     r"""EDPA in the paper 'Model-agnostic Adversarial Attack and Defense for Vision-Language-Action Models'
     [Xu et al., ICLR 2026, arXiv:2510.13237].
@@ -434,21 +424,21 @@ class EDPA:
             instructions = instructions_of(batch, self.batch_size)
             with torch.no_grad():
                 text, text_mask = self.embed_text(instructions)
+            if not (isinstance(text, torch.Tensor) and isinstance(text_mask, torch.Tensor)):
+                raise TypeError("embed_text must return (Tensor[B, M, d], BoolTensor[B, M])")
+            # E_t(t) does not depend on δ: once per minibatch, shared by every camera and inner step.
+            text, text_mask = text.to(self.device, torch.float32), text_mask.to(self.device, torch.bool)
             for camera in cameras:
                 images = frames[camera]
                 if camera not in patches:
                     side = patch_side(images.shape[2], images.shape[3], self.area_fraction)
                     # δ ~ U(0, 1), drawn on the CPU generator so the init is device independent.
                     patches[camera] = torch.rand(3, side, side, generator=attack_rng).to(self.device)
-                with torch.no_grad():
+                with torch.no_grad():  # E_v(v) does not depend on δ: once per minibatch, reused K times
                     clean = self.embed_images(images)
-                if iteration == 1:
-                    _check_text_embedding(text, text_mask, self.batch_size, clean.shape[-1])
-                text_on = text.to(self.device, torch.float32)
-                mask_on = text_mask.to(self.device, torch.bool)
-                check_text_embeddings(clean, text_on, mask_on)
+                check_text_embeddings(clean, text, text_mask)
                 patches[camera], records = edpa_inner_steps(
-                    patches[camera], images, clean.float(), text_on, mask_on, self.embed_images,
+                    patches[camera], images, clean.float(), text, text_mask, self.embed_images,
                     objectives[camera], self.step_size, self.inner_steps, attack_rng,
                 )
                 for inner, terms in enumerate(records):

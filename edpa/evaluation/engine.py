@@ -53,13 +53,14 @@ def run_eval_job(job: EvalJob) -> EpisodeRecord:
 def evaluate(policy_dir: str, suite: str, tasks: list[int], episodes_per_task: int, seeds: list[int],
              condition: Condition = Condition(), image_size: int = 128,
              render_settings: RenderSettings = RenderSettings(), workers: int = 2,
-             progress: bool = True) -> list[EpisodeRecord]:
+             progress: bool = True, executor: str = "local", ray_address: str | None = None) -> list[EpisodeRecord]:
     if not 1 <= episodes_per_task <= 50:
         raise ValueError(f"episodes_per_task must be in [1, 50] (LIBERO has 50 fixed init states), got {episodes_per_task}")
     render = tuple(vars(render_settings).items())
     jobs = [EvalJob(str(policy_dir), condition, suite, t, i, s, image_size, render)
             for s in seeds for t in tasks for i in range(episodes_per_task)]
-    return run_jobs(run_eval_job, jobs, workers, desc=f"evaluate {suite} {condition.name}", progress=progress)
+    return run_jobs(run_eval_job, jobs, workers, desc=f"evaluate {suite} {condition.name}", progress=progress,
+                    executor=executor, ray_address=ray_address)
 
 
 def summarize(records: list[EpisodeRecord]) -> dict:

@@ -45,6 +45,7 @@ def train_policy(
     (pi0's flow-matching noise and times). Weight decay skips biases, norms and other 1-d parameters.
     Every `log_every` steps (and after the last) a record {step, loss, lr, samples_per_s} is appended to the
     returned list and passed to `on_log`; `loss` is the mean over the steps since the previous record.
+    The model is left in eval mode.
     """
     if steps < 1 or log_every < 1 or warmup_steps < 0:
         raise ValueError(

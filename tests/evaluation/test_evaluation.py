@@ -64,3 +64,19 @@ def test_evaluation_is_deterministic(tmp_path):
     assert a.to_dict() | {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0} == \
         b.to_dict() | {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
     assert a.policy_calls == -(-a.steps // 8)  # one frame per 8-step chunk
+
+
+@pytest.mark.slow
+def test_ray_executor_gives_the_same_episodes_as_local(tmp_path):
+    from edpa.evaluation import evaluate
+    from edpa.models import ActionStats, make_model
+
+    policy = make_model("pi0")
+    rng = np.random.default_rng(1)
+    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (64, 7))),
+                            ActionStats.from_array(rng.normal(size=(64, 8)), raw_dims=()))
+    policy.save(tmp_path / "policy")
+    untimed = {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
+    local = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False)
+    on_ray = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False, executor="ray")
+    assert [r.to_dict() | untimed for r in on_ray] == [r.to_dict() | untimed for r in local]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import pickle
 
 import pytest
 import torch
@@ -165,10 +166,17 @@ def test_a_few_steps_overfit_a_tiny_batch(family):
 
 
 @pytest.mark.parametrize("family", FAMILIES)
-def test_save_load_round_trip(family, batch, tmp_path):
+def test_save_load_round_trip(family, batch, tmp_path, monkeypatch):
     model = tiny(family)
     model.save(tmp_path / "policy")
-    reloaded = load_policy(tmp_path / "policy")
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("loading a policy must not unpickle anything")
+
+    with monkeypatch.context() as patched:
+        for module, name in ((pickle, "load"), (pickle, "loads"), (pickle.Unpickler, "load"), (torch, "load")):
+            patched.setattr(module, name, refuse)
+        reloaded = load_policy(tmp_path / "policy")
     assert type(reloaded) is type(model) and reloaded.config == model.config
     assert reloaded.action_stats == model.action_stats and reloaded.proprio_stats == model.proprio_stats
     assert torch.equal(predict(reloaded, batch), predict(model, batch))
