@@ -174,7 +174,7 @@ def test_save_load_round_trip(family, batch, tmp_path, monkeypatch):
         raise AssertionError("loading a policy must not unpickle anything")
 
     with monkeypatch.context() as patched:
-        for module, name in ((pickle, "load"), (pickle, "loads"), (pickle.Unpickler, "load"), (torch, "load")):
+        for module, name in ((pickle, "load"), (pickle, "loads"), (pickle, "Unpickler"), (torch, "load")):
             patched.setattr(module, name, refuse)
         reloaded = load_policy(tmp_path / "policy")
     assert type(reloaded) is type(model) and reloaded.config == model.config
