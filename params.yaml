@@ -45,3 +45,29 @@ evaluate:
   workers: 2
   executor: local          # or ray: the same episodes as Ray tasks (README: running on a cluster)
   ray_address: null        # null = a local Ray with `workers` CPUs; "auto" joins this machine's cluster
+
+attack:                    # EDPA, the paper's Sec. 3
+  alpha1: 0.8
+  tau: 0.07
+  step_size: 0.00784313725490196   # 2/255
+  iterations: 300          # paper: 50,000
+  inner_steps: 1
+  batch_size: 16
+  area_fraction: 0.05      # 50x50 on 224x224 -> 28x28 on 128x128
+  seed: 0
+  device: cpu
+
+baselines:                 # white-box, on openvla (Wang et al., 2024)
+  methods: [uada, upa]
+  uada: {iterations: 100, inner_steps: 5, batch_size: 8, lr: 2.0e-3, warmup_steps: 10, geometry: true}
+  upa: {iterations: 100, inner_steps: 5, batch_size: 8, lr: 2.0e-3, warmup_steps: 10, geometry: true}
+
+defense:                   # adversarial fine-tuning of the visual encoder (Algorithm 1)
+  alpha2: 0.5
+  lr: 1.0e-5
+  iterations: 300
+  reset_every: 1000
+  inner_steps: 1
+  batch_size: 16
+  trainable: encoder
+  families: [openvla]

@@ -189,6 +189,77 @@ class EvaluateParams:
 
 
 @dataclass(frozen=True)
+class AttackParams:
+    """EDPA (the paper's Sec. 3). Defaults follow the paper except `iterations` (paper: 50,000)."""
+
+    alpha1: float = 0.8  # weight of L_patch against L_align
+    tau: float = 0.07  # InfoNCE temperature
+    step_size: float = 0.00784313725490196  # 2/255 per sign step
+    iterations: int = 300
+    inner_steps: int = 1  # K
+    batch_size: int = 16
+    area_fraction: float = 0.05  # 50x50 on 224x224 (the patch side is int(sqrt(H * W * area)))
+    seed: int = 0
+    device: str = "cpu"  # or cuda, used when present
+
+    def __post_init__(self):
+        _check(0.0 <= self.alpha1 <= 1.0, "alpha1", f"must be in [0, 1], got {self.alpha1}")
+        _check(0.0 < self.area_fraction <= 0.5, "area_fraction", f"must be in (0, 0.5], got {self.area_fraction}")
+        _check(self.tau > 0, "tau", f"must be > 0, got {self.tau}")
+        _check(self.iterations >= 1 and self.inner_steps >= 1 and self.batch_size >= 1, "iterations",
+               "iterations, inner_steps and batch_size must be >= 1")
+        _check(self.device in ("cpu", "cuda"), "device", f"must be cpu or cuda, got {self.device!r}")
+
+
+@dataclass(frozen=True)
+class WhiteboxParams:
+    """UADA / UPA (Wang et al., 2024): AdamW on the patch with a warm-up cosine schedule."""
+
+    iterations: int = 100
+    inner_steps: int = 5
+    batch_size: int = 8
+    lr: float = 2e-3
+    warmup_steps: int = 10
+    geometry: bool = True  # their random rotation / shear of the patch during optimisation
+
+    def __post_init__(self):
+        _check(self.iterations >= 1 and self.inner_steps >= 1 and self.batch_size >= 1, "iterations",
+               "iterations, inner_steps and batch_size must be >= 1")
+
+
+@dataclass(frozen=True)
+class BaselineParams:
+    methods: list[str] = field(default_factory=lambda: ["uada", "upa"])
+    uada: WhiteboxParams = field(default_factory=WhiteboxParams)
+    upa: WhiteboxParams = field(default_factory=WhiteboxParams)
+
+    def __post_init__(self):
+        for method in self.methods:
+            _check(method in ("uada", "upa"), "methods", f"unknown method {method!r}; allowed: uada, upa")
+
+
+@dataclass(frozen=True)
+class DefenseParams:
+    """Adversarial fine-tuning of the visual encoder (the paper's Algorithm 1)."""
+
+    alpha2: float = 0.5  # weight of the clean term against the patched term
+    lr: float = 1e-5
+    iterations: int = 300
+    reset_every: int = 1000  # phi: iterations between patch re-initialisations
+    inner_steps: int = 1  # K EDPA steps on the running patch per encoder step
+    batch_size: int = 16
+    trainable: str = "encoder"  # or "encoder+projector"
+    families: list[str] = field(default_factory=lambda: ["openvla"])
+
+    def __post_init__(self):
+        _check(0.0 <= self.alpha2 <= 1.0, "alpha2", f"must be in [0, 1], got {self.alpha2}")
+        _check(self.trainable in ("encoder", "encoder+projector"), "trainable",
+               f"must be encoder or encoder+projector, got {self.trainable!r}")
+        for family in self.families:
+            _check(family in FAMILIES, "families", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
+
+
+@dataclass(frozen=True)
 class Params:
     suites: list[str] = field(default_factory=lambda: ["spatial", "object", "goal", "long"])
     tasks: list[int] = field(default_factory=lambda: [0, 1, 2])  # task indices used in every suite, everywhere
@@ -196,6 +267,9 @@ class Params:
     collect: CollectParams = field(default_factory=CollectParams)
     train: TrainParams = field(default_factory=TrainParams)
     evaluate: EvaluateParams = field(default_factory=EvaluateParams)
+    attack: AttackParams = field(default_factory=AttackParams)
+    baselines: BaselineParams = field(default_factory=BaselineParams)
+    defense: DefenseParams = field(default_factory=DefenseParams)
 
     def __post_init__(self):
         from edpa.envs.suites import SUITES

@@ -25,3 +25,32 @@ def one_line_errors(main: Callable) -> Callable:
             sys.exit(2)
 
     return wrapper
+
+
+def demo_files(root, suites: list[str], tasks: list[int]) -> list:
+    """The demo files of these suites and tasks, in LIBERO's naming."""
+    from edpa.data import demo_path
+    from edpa.envs import get_task
+
+    return [demo_path(root, s, get_task(s, t).name) for s in suites for t in tasks]
+
+
+def victim_dir(models, family: str, suite: str):
+    """The fine-tuned victim evaluated on `suite` (pi0 has one fine-tune for all suites, as in the paper)."""
+    from pathlib import Path
+
+    return Path(models) / "victims" / (f"{family}-all" if family == "pi0" else f"{family}-{suite}")
+
+
+def write_history_csv(path, history: list[dict]) -> None:
+    """Optimisation curves as DVC plots data (one row per logged step), written atomically."""
+    import csv
+
+    from edpa.io import atomic_path
+
+    fields = list(dict.fromkeys(k for row in history for k in row))
+    with atomic_path(path) as tmp:
+        with tmp.open("w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=fields)
+            writer.writeheader()
+            writer.writerows(history)

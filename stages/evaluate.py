@@ -14,7 +14,7 @@ from pathlib import Path
 
 import typer
 
-from _common import load_params, one_line_errors
+from _common import load_params, one_line_errors, victim_dir
 from edpa.envs import check_suite
 from edpa.envs.libero_env import RenderSettings
 from edpa.evaluation import Condition, evaluate, summarize
@@ -28,7 +28,7 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
          metrics_dir: Path = Path("reports/metrics/eval"), episodes_dir: Path = Path("reports/eval")) -> None:
     p = load_params(params)
     check_suite(suite)
-    policy_dir = policy or models / "victims" / (f"{family}-all" if family == "pi0" else f"{family}-{suite}")
+    policy_dir = policy or victim_dir(models, family, suite)
     name = name or f"{family}-{suite}-{condition}"
     started = time.perf_counter()
     records = evaluate(str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,

@@ -9,8 +9,6 @@ on one suite's demos (pi0: one fine-tune on all suites, as the paper's pi0).
 
 from __future__ import annotations
 
-import csv
-import json
 import time
 from pathlib import Path
 
@@ -18,14 +16,10 @@ import numpy as np
 import torch
 import typer
 
-from _common import ParamsError, load_params, one_line_errors
-from edpa.data import DemoDataset, demo_path
-from edpa.envs import check_suite, get_task
+from _common import ParamsError, demo_files, load_params, one_line_errors, write_history_csv
+from edpa.data import DemoDataset
+from edpa.envs import check_suite
 from edpa.io import atomic_path, write_json
-
-
-def demo_files(root: Path, suites: list[str], tasks: list[int]) -> list[Path]:
-    return [demo_path(root, s, get_task(s, t).name) for s in suites for t in tasks]
 
 
 @one_line_errors
@@ -62,11 +56,7 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
     wall = time.perf_counter() - started
     with atomic_path(out_dir) as tmp:
         policy.save(tmp)
-    with atomic_path(plots_dir / f"{kind}-{name}.csv") as tmp:
-        with tmp.open("w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(history[0]))
-            writer.writeheader()
-            writer.writerows(history)
+    write_history_csv(plots_dir / f"{kind}-{name}.csv", history)
     write_json(metrics_dir / f"{kind}-{name}.json", {
         "family": family, "kind": kind, "suites": suites, "steps": optimization.steps,
         "batch_size": optimization.batch_size, "samples": optimization.steps * optimization.batch_size,

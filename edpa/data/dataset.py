@@ -95,6 +95,13 @@ class DemoDataset:
         batch["action_is_pad"] = torch.from_numpy(is_pad)
         return batch
 
+    def sampler(self, batch_size: int):
+        """`sample_batch(generator) -> batch`, the frame source the attacks draw from (seeded by them)."""
+        def sample_batch(generator: torch.Generator) -> dict:
+            return self.batch(torch.randint(0, len(self), (batch_size,), generator=generator).numpy())
+
+        return sample_batch
+
     def iterate_batches(self, batch_size: int, seed: int) -> Iterator[dict]:
         """Endless uniformly sampled minibatches, reproducible from `seed`."""
         rng = np.random.default_rng(seed)

@@ -51,9 +51,10 @@ class PatchPaster:
 def load_condition(condition: Condition, policy) -> PatchPaster | None:
     """Apply the encoder swap to `policy` (in place) and return the patch paster, if any."""
     if condition.encoder_path is not None:
-        from safetensors.torch import load_file
+        from edpa.defense import load_encoder
 
-        policy.load_encoder_state_dict(load_file(condition.encoder_path))
+        state_dict, _ = load_encoder(condition.encoder_path)
+        policy.load_encoder_state_dict(state_dict)
     if condition.patch_path is None:
         return None
     from edpa.attacks.patch import load_patches

@@ -25,4 +25,6 @@ def random_shift(
     padded = F.pad(images, (max_shift, max_shift, max_shift, max_shift), mode="replicate")
     offsets = torch.randint(0, 2 * max_shift + 1, (images.shape[0], 2), generator=generator).tolist()
     # One slice per image: far cheaper on CPU than a gather with broadcast index tensors.
-    return torch.stack([image[:, dy : dy + height, dx : dx + width] for image, (dy, dx) in zip(padded, offsets)])
+    return torch.stack(
+        [image[:, dy : dy + height, dx : dx + width] for image, (dy, dx) in zip(padded, offsets)]
+    )

@@ -1,0 +1,83 @@
+"""Stage attack@<family>-<suite> (and its variants): an EDPA patch per camera against one victim.
+
+    python stages/attack.py <family> <suite> [--victim finetuned|base] [--defended] [--area A] [--alpha1 X] --name N
+
+EDPA touches only the victim's visual encoder + projector (E_v) and its text embeddings (E_t). The patch is
+optimised over the suite's demonstration frames (the training distribution). Outputs:
+patches/<name>.safetensors (+ one PNG per camera), reports/plots/attack/<name>.csv (loss curves),
+reports/metrics/attack/<name>.json.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import torch
+import typer
+
+from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv
+from edpa.attacks.edpa import EDPA
+from edpa.attacks.patch import save_patches
+from edpa.data import DemoDataset
+from edpa.envs import check_suite
+from edpa.io import write_json
+
+
+def load_victim(models: Path, family: str, suite: str, victim: str, defended: bool):
+    from edpa.models import load_policy
+
+    policy = load_policy(models / "base" / family if victim == "base" else victim_dir(models, family, suite))
+    if defended:
+        from edpa.defense import load_encoder
+
+        state, _ = load_encoder(models / "defended" / f"{family}-{suite}" / "encoder.safetensors")
+        policy.load_encoder_state_dict(state)
+    return policy.eval()
+
+
+@one_line_errors
+def main(family: str, suite: str, name: str = typer.Option(...), victim: str = "finetuned", defended: bool = False,
+         area: float | None = None, alpha1: float | None = None, params: Path = Path("params.yaml"),
+         demos: Path = Path("data/demos"), models: Path = Path("models"), patches: Path = Path("patches"),
+         plots_dir: Path = Path("reports/plots/attack"), metrics_dir: Path = Path("reports/metrics/attack")) -> None:
+    from edpa.config import AttackParams, ParamsError
+
+    p = load_params(params)
+    check_suite(suite)
+    if victim not in ("finetuned", "base"):
+        raise ParamsError(f"--victim must be finetuned or base, got {victim!r}")
+    a = p.attack
+    # Ablation overrides go through the same validation as params.yaml.
+    overrides = {k: v for k, v in (("area_fraction", area), ("alpha1", alpha1)) if v is not None}
+    a = AttackParams(**{**a.__dict__, **overrides})
+    device = a.device if a.device == "cpu" or torch.cuda.is_available() else "cpu"
+    torch.set_num_threads(p.train.threads)
+    policy = load_victim(models, family, suite, victim, defended).to(device)
+    for parameter in policy.parameters():
+        parameter.requires_grad_(False)
+    frames = DemoDataset(demo_files(demos, [suite], p.tasks), cameras=tuple(policy.cameras), chunk=1,
+                         image_size=p.env.image_size)
+    attack = EDPA(policy.embed_images, policy.embed_text, alpha1=a.alpha1, tau=a.tau, step_size=a.step_size,
+                  iterations=a.iterations, inner_steps=a.inner_steps, batch_size=a.batch_size,
+                  area_fraction=a.area_fraction, seed=a.seed, device=device)
+    started = time.perf_counter()
+    result = attack.generate(frames.sampler(a.batch_size), cameras=policy.cameras)
+    wall = time.perf_counter() - started
+    metadata = {**result.metadata, "family": family, "suite": suite, "victim": victim, "defended": str(defended)}
+    save_patches(patches / f"{name}.safetensors", result.patches, metadata)
+    write_history_csv(plots_dir / f"{name}.csv", result.history)
+    last = {}
+    for row in result.history:
+        last[row.get("camera", "")] = row
+    write_json(metrics_dir / f"{name}.json", {
+        "family": family, "suite": suite, "victim": victim, "defended": defended, "alpha1": a.alpha1,
+        "area_fraction": a.area_fraction, "iterations": a.iterations,
+        "patch_side": {c: int(t.shape[-1]) for c, t in result.patches.items()},
+        "final": {c: {k: v for k, v in row.items() if isinstance(v, float)} for c, row in last.items()},
+        "wall_time_s": round(wall, 1),
+    })
+
+
+if __name__ == "__main__":
+    typer.run(main)
