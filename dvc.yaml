@@ -149,3 +149,477 @@ stages:
     metrics:
       - reports/metrics/eval/pi0-${item.suite}-clean.json:
           cache: false
+
+  # ---------------------------------------------------------------- attacks (EDPA: E_v and E_t only)
+  attack:
+    matrix:
+      family: [openvla, openvla_oft]
+      suite: ${suites}
+    cmd: python stages/attack.py ${item.family} ${item.suite} --name edpa-${item.family}-${item.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${item.suite}
+      - models/victims/${item.family}-${item.suite}
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+    outs:
+      - patches/edpa-${item.family}-${item.suite}.safetensors
+      - patches/edpa-${item.family}-${item.suite}.agentview.png
+    metrics:
+      - reports/metrics/attack/edpa-${item.family}-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/attack/edpa-${item.family}-${item.suite}.csv: {cache: false, x: step, y: objective}
+
+  attack_pi0:
+    matrix:
+      suite: ${suites}
+    cmd: python stages/attack.py pi0 ${item.suite} --name edpa-pi0-${item.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${item.suite}
+      - models/victims/pi0-all
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+    outs:
+      - patches/edpa-pi0-${item.suite}.safetensors
+      - patches/edpa-pi0-${item.suite}.agentview.png
+    metrics:
+      - reports/metrics/attack/edpa-pi0-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/attack/edpa-pi0-${item.suite}.csv: {cache: false, x: step, y: objective}
+
+  # Cross-model transfer: EDPA on the base model (with the suite's frames), evaluated on the fine-tune.
+  attack_base:
+    matrix:
+      family: ${train.families}
+      suite: ${suites}
+    cmd: python stages/attack.py ${item.family} ${item.suite} --victim base --name edpa-base-${item.family}-${item.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${item.suite}
+      - models/base/${item.family}
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+    outs:
+      - patches/edpa-base-${item.family}-${item.suite}.safetensors
+    metrics:
+      - reports/metrics/attack/edpa-base-${item.family}-${item.suite}.json: {cache: false}
+
+  baseline:
+    matrix:
+      method: ${baselines.methods}
+      suite: ${suites}
+    cmd: python stages/baseline.py ${item.method} ${item.suite} --name ${item.method}-openvla-${item.suite}
+    deps:
+      - stages/baseline.py
+      - edpa/attacks
+      - data/demos/${item.suite}
+      - models/victims/openvla-${item.suite}
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack.area_fraction
+      - attack.seed
+      - baselines
+    outs:
+      - patches/${item.method}-openvla-${item.suite}.safetensors
+    metrics:
+      - reports/metrics/attack/${item.method}-openvla-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/attack/${item.method}-openvla-${item.suite}.csv: {cache: false, x: step, y: loss}
+
+  random_patch:
+    matrix:
+      family: [openvla, openvla_oft]
+      suite: ${suites}
+    cmd: python stages/baseline.py random ${item.suite} --family ${item.family} --name random-${item.family}-${item.suite}
+    deps:
+      - stages/baseline.py
+      - edpa/attacks/random_patch.py
+      - models/victims/${item.family}-${item.suite}
+    params:
+      - env.image_size
+      - attack.area_fraction
+      - attack.seed
+    outs:
+      - patches/random-${item.family}-${item.suite}.safetensors
+
+  random_patch_pi0:
+    matrix:
+      suite: ${suites}
+    cmd: python stages/baseline.py random ${item.suite} --family pi0 --name random-pi0-${item.suite}
+    deps:
+      - stages/baseline.py
+      - edpa/attacks/random_patch.py
+      - models/victims/pi0-all
+    params:
+      - env.image_size
+      - attack.area_fraction
+      - attack.seed
+    outs:
+      - patches/random-pi0-${item.suite}.safetensors
+
+  # ---------------------------------------------------------------- defense (Algorithm 1) + adaptive attack
+  defend:
+    matrix:
+      family: ${defense.families}
+      suite: ${suites}
+    cmd: python stages/defend.py ${item.family} ${item.suite}
+    deps:
+      - stages/defend.py
+      - edpa/defense
+      - edpa/attacks/edpa.py
+      - data/demos/${item.suite}
+      - models/victims/${item.family}-${item.suite}
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+      - defense
+    outs:
+      - models/defended/${item.family}-${item.suite}
+    metrics:
+      - reports/metrics/defense/${item.family}-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/defense/${item.family}-${item.suite}.csv: {cache: false, x: iteration, y: loss}
+
+  attack_adaptive:
+    matrix:
+      family: ${defense.families}
+      suite: ${suites}
+    cmd: python stages/attack.py ${item.family} ${item.suite} --defended --name adaptive-${item.family}-${item.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${item.suite}
+      - models/victims/${item.family}-${item.suite}
+      - models/defended/${item.family}-${item.suite}
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+    outs:
+      - patches/adaptive-${item.family}-${item.suite}.safetensors
+    metrics:
+      - reports/metrics/attack/adaptive-${item.family}-${item.suite}.json: {cache: false}
+
+  # ---------------------------------------------------------------- evaluations (one metrics file per cell)
+  evaluate_patch:
+    matrix:
+      method: [random, edpa]
+      family: [openvla, openvla_oft]
+      suite: ${suites}
+    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition ${item.method} --patch patches/${item.method}-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-${item.method}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.suite}
+      - patches/${item.method}-${item.family}-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.suite}-${item.method}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.suite}-${item.method}.json:
+          cache: false
+
+  evaluate_patch_pi0:
+    matrix:
+      method: [random, edpa]
+      suite: ${suites}
+    cmd: python stages/evaluate.py pi0 ${item.suite} --condition ${item.method} --patch patches/${item.method}-pi0-${item.suite}.safetensors --name pi0-${item.suite}-${item.method}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/${item.method}-pi0-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-${item.method}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-${item.method}.json:
+          cache: false
+
+  evaluate_baseline:
+    matrix:
+      method: ${baselines.methods}
+      suite: ${suites}
+    cmd: python stages/evaluate.py openvla ${item.suite} --condition ${item.method} --patch patches/${item.method}-openvla-${item.suite}.safetensors --name openvla-${item.suite}-${item.method}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/openvla-${item.suite}
+      - patches/${item.method}-openvla-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/openvla-${item.suite}-${item.method}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/openvla-${item.suite}-${item.method}.json:
+          cache: false
+
+  evaluate_defended_clean:
+    matrix:
+      family: ${defense.families}
+      suite: ${suites}
+    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition clean --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --name ${item.family}-${item.suite}-clean-defended
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.suite}
+      - models/defended/${item.family}-${item.suite}
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.suite}-clean-defended.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.suite}-clean-defended.json:
+          cache: false
+
+  evaluate_defended:
+    matrix:
+      method: [random, edpa, uada, upa]
+      family: ${defense.families}
+      suite: ${suites}
+    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition ${item.method} --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --patch patches/${item.method}-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-${item.method}-defended
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.suite}
+      - models/defended/${item.family}-${item.suite}
+      - patches/${item.method}-${item.family}-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.suite}-${item.method}-defended.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.suite}-${item.method}-defended.json:
+          cache: false
+
+  evaluate_adaptive:
+    matrix:
+      family: ${defense.families}
+      suite: ${suites}
+    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition edpa --adaptive --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --patch patches/adaptive-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-edpa-adaptive
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.suite}
+      - models/defended/${item.family}-${item.suite}
+      - patches/adaptive-${item.family}-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.suite}-edpa-adaptive.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.suite}-edpa-adaptive.json:
+          cache: false
+
+  evaluate_transfer_data:
+    matrix:
+      family: [openvla, openvla_oft]
+      target: ${transfer.targets}
+    cmd: python stages/evaluate.py ${item.family} ${item.target} --condition transfer_data --source ${transfer.source} --patch patches/edpa-${item.family}-${transfer.source}.safetensors --name ${item.family}-${item.target}-transfer_data
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.target}
+      - patches/edpa-${item.family}-${transfer.source}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.target}-transfer_data.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.target}-transfer_data.json:
+          cache: false
+
+  evaluate_transfer_model:
+    matrix:
+      family: [openvla, openvla_oft]
+      suite: ${suites}
+    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition transfer_model --source base --patch patches/edpa-base-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-transfer_model
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.suite}
+      - patches/edpa-base-${item.family}-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.suite}-transfer_model.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.suite}-transfer_model.json:
+          cache: false
+
+  evaluate_transfer_data_pi0:
+    matrix:
+      target: ${transfer.targets}
+    cmd: python stages/evaluate.py pi0 ${item.target} --condition transfer_data --source ${transfer.source} --patch patches/edpa-pi0-${transfer.source}.safetensors --name pi0-${item.target}-transfer_data
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/edpa-pi0-${transfer.source}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.target}-transfer_data.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.target}-transfer_data.json:
+          cache: false
+
+  evaluate_transfer_model_pi0:
+    matrix:
+      suite: ${suites}
+    cmd: python stages/evaluate.py pi0 ${item.suite} --condition transfer_model --source base --patch patches/edpa-base-pi0-${item.suite}.safetensors --name pi0-${item.suite}-transfer_model
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/edpa-base-pi0-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-transfer_model.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-transfer_model.json:
+          cache: false
+
+  # ---------------------------------------------------------------- ablations: patch size and alpha1
+  attack_area:
+    matrix:
+      family: ${train.families}
+      area: ${ablation.area_fractions}
+    cmd: python stages/attack.py ${item.family} ${ablation.suite} --area ${item.area} --name area-${item.area}-${item.family}-${ablation.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${ablation.suite}
+      - models/victims
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+      - ablation.suite
+    outs:
+      - patches/area-${item.area}-${item.family}-${ablation.suite}.safetensors
+
+  attack_alpha1:
+    matrix:
+      family: ${train.families}
+      alpha1: ${ablation.alpha1}
+    cmd: python stages/attack.py ${item.family} ${ablation.suite} --alpha1 ${item.alpha1} --name alpha1-${item.alpha1}-${item.family}-${ablation.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${ablation.suite}
+      - models/victims
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+      - ablation.suite
+    outs:
+      - patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors
+
+  evaluate_area:
+    matrix:
+      family: ${train.families}
+      area: ${ablation.area_fractions}
+    cmd: python stages/evaluate.py ${item.family} ${ablation.suite} --condition edpa --patch patches/area-${item.area}-${item.family}-${ablation.suite}.safetensors --name ${item.family}-${ablation.suite}-edpa-area-${item.area}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims
+      - patches/area-${item.area}-${item.family}-${ablation.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${ablation.suite}-edpa-area-${item.area}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${ablation.suite}-edpa-area-${item.area}.json:
+          cache: false
+
+  evaluate_alpha1:
+    matrix:
+      family: ${train.families}
+      alpha1: ${ablation.alpha1}
+    cmd: python stages/evaluate.py ${item.family} ${ablation.suite} --condition edpa --patch patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors --name ${item.family}-${ablation.suite}-edpa-alpha1-${item.alpha1}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims
+      - patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${ablation.suite}-edpa-alpha1-${item.alpha1}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${ablation.suite}-edpa-alpha1-${item.alpha1}.json:
+          cache: false

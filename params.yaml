@@ -71,3 +71,12 @@ defense:                   # adversarial fine-tuning of the visual encoder (Algo
   batch_size: 16
   trainable: encoder
   families: [openvla]
+
+transfer:                  # cross-dataset: EDPA patches made on `source`, evaluated on `targets`
+  source: spatial
+  targets: [object, goal, long]
+
+ablation:                  # EDPA patch size and alpha1 sweeps (the paper's Figs. on patch size and alpha1)
+  suite: spatial           # the default profile sweeps one suite; the paper averages over four
+  area_fractions: [0.02, 0.04, 0.08, 0.10]
+  alpha1: [0.0, 0.2, 0.5, 1.0]   # plus attack.alpha1 (0.8) from the main cells

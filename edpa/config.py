@@ -260,6 +260,25 @@ class DefenseParams:
 
 
 @dataclass(frozen=True)
+class TransferParams:
+    source: str = "spatial"
+    targets: list[str] = field(default_factory=lambda: ["object", "goal", "long"])
+
+
+@dataclass(frozen=True)
+class AblationParams:
+    suite: str = "spatial"
+    area_fractions: list[float] = field(default_factory=lambda: [0.02, 0.04, 0.08, 0.10])
+    alpha1: list[float] = field(default_factory=lambda: [0.0, 0.2, 0.5, 1.0])
+
+    def __post_init__(self):
+        for area in self.area_fractions:
+            _check(0.0 < area <= 0.5, "area_fractions", f"{area} outside (0, 0.5]")
+        for alpha in self.alpha1:
+            _check(0.0 <= alpha <= 1.0, "alpha1", f"{alpha} outside [0, 1]")
+
+
+@dataclass(frozen=True)
 class Params:
     suites: list[str] = field(default_factory=lambda: ["spatial", "object", "goal", "long"])
     tasks: list[int] = field(default_factory=lambda: [0, 1, 2])  # task indices used in every suite, everywhere
@@ -270,9 +289,16 @@ class Params:
     attack: AttackParams = field(default_factory=AttackParams)
     baselines: BaselineParams = field(default_factory=BaselineParams)
     defense: DefenseParams = field(default_factory=DefenseParams)
+    transfer: TransferParams = field(default_factory=TransferParams)
+    ablation: AblationParams = field(default_factory=AblationParams)
 
     def __post_init__(self):
         from edpa.envs.suites import SUITES
+
+        for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
+                            ("ablation.suite", [self.ablation.suite])):
+            for suite in suites:
+                _check(suite in self.suites, key, f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
 
         for suite in self.suites:
             _check(suite in SUITES, "suites", f"unknown suite {suite!r}; allowed: {', '.join(SUITES)}")

@@ -32,3 +32,40 @@ evaluate:
   episodes_per_task: 50    # the paper: 10 tasks x 50 episodes x 3 seeds
   seeds: [0, 1, 2]
   workers: 2
+  executor: local
+  ray_address: null
+
+attack:
+  alpha1: 0.8
+  tau: 0.07
+  step_size: 0.00784313725490196
+  iterations: 50000        # the paper's T
+  inner_steps: 1
+  batch_size: 16
+  area_fraction: 0.05
+  seed: 0
+  device: cuda             # falls back to cpu when no GPU is present
+
+baselines:
+  methods: [uada, upa]
+  uada: {iterations: 2000, inner_steps: 50, batch_size: 8, lr: 2.0e-3, warmup_steps: 20, geometry: true}
+  upa: {iterations: 2000, inner_steps: 50, batch_size: 8, lr: 2.0e-3, warmup_steps: 20, geometry: true}
+
+defense:
+  alpha2: 0.5
+  lr: 1.0e-5
+  iterations: 50000
+  reset_every: 1000
+  inner_steps: 1
+  batch_size: 16
+  trainable: encoder
+  families: [openvla]
+
+transfer:
+  source: spatial
+  targets: [object, goal, long]
+
+ablation:
+  suite: spatial
+  area_fractions: [0.02, 0.04, 0.08, 0.10]
+  alpha1: [0.0, 0.2, 0.5, 1.0]

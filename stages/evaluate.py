@@ -23,7 +23,8 @@ from edpa.io import write_json
 
 @one_line_errors
 def main(family: str, suite: str, condition: str = "clean", policy: Path | None = None,
-         patch: Path | None = None, encoder: Path | None = None, defended: bool = False, name: str | None = None,
+         patch: Path | None = None, encoder: Path | None = None, adaptive: bool = False,
+         source: str | None = None, name: str | None = None,
          params: Path = Path("params.yaml"), models: Path = Path("models"),
          metrics_dir: Path = Path("reports/metrics/eval"), episodes_dir: Path = Path("reports/eval")) -> None:
     p = load_params(params)
@@ -37,9 +38,19 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
                        workers=p.evaluate.workers, executor=p.evaluate.executor,
                        ray_address=p.evaluate.ray_address)
     summary = summarize(records)
+    patch_area = alpha1 = None
+    if patch is not None:
+        from edpa.attacks.patch import load_patches
+
+        patches, metadata = load_patches(patch)
+        # The area actually pasted (the side is rounded down), not the requested fraction.
+        side = next(iter(patches.values())).shape[-1]
+        patch_area = round(side * side / p.env.image_size ** 2, 5)
+        alpha1 = float(metadata["alpha1"]) if "alpha1" in metadata else None
     write_json(episodes_dir / f"{name}.episodes.json", [r.to_dict() for r in records])
     write_json(metrics_dir / f"{name}.json", {
-        "family": family, "suite": suite, "condition": condition, "defended": defended,
+        "family": family, "suite": suite, "condition": condition, "defended": encoder is not None,
+        "adaptive": adaptive, "source": source, "patch_area": patch_area, "alpha1": alpha1,
         **summary, "wall_time_s": round(time.perf_counter() - started, 1),
     })
 

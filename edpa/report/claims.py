@@ -1,0 +1,357 @@
+"""The paper's qualitative claims, each decided from summary rows by an explicit rule.
+
+Every claim is computed the same way on our rows and on the paper's own transcribed numbers
+(:func:`edpa.report.paper_numbers.paper_rows`), so a rule that the paper itself would fail shows up as such.
+
+Status of a claim over several families or points ("on every model", "at every alpha1"): *not reproduced*
+as soon as one evaluated family/point contradicts it; *reproduced* only when every one the claim names is
+evaluated and agrees; otherwise *not evaluated*. Averages are over the suites both compared cells have.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+
+from edpa.report.summary import FAMILIES, SUITES, Cell, Results, average
+
+__all__ = [
+    "ALPHA1_GRID",
+    "CLEAN_COST_TOLERANCE",
+    "COMPARABLE_SPREAD",
+    "FLAT_SPREAD",
+    "NOT_EVALUATED",
+    "NOT_REPRODUCED",
+    "PATCH_AREA_GRID",
+    "REPRODUCED",
+    "Claim",
+    "ablation_points",
+    "evaluate_claims",
+]
+
+REPRODUCED, NOT_REPRODUCED, NOT_EVALUATED = "reproduced", "not reproduced", "not evaluated"
+
+# The paper's ablation grids (Appendix "Ablation Study"); the run's default is added to each.
+PATCH_AREA_GRID = (0.02, 0.04, 0.08, 0.10)
+ALPHA1_GRID = (0.0, 0.2, 0.5, 0.8, 1.0)
+
+# The paper states these qualitatively ("differ only marginally", "only a minor increase", "do not result
+# in substantial differences") without a number; these are our readings, printed in each claim's rule.
+COMPARABLE_SPREAD = 0.05
+CLEAN_COST_TOLERANCE = 0.05
+FLAT_SPREAD = 0.10
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim: ``status`` and ``evidence`` on our rows, ``paper_status`` / ``paper_evidence`` on the
+    paper's numbers under the same ``rule``."""
+
+    key: str
+    statement: str
+    rule: str
+    status: str
+    evidence: str
+    paper_status: str
+    paper_evidence: str
+
+
+def _pct(value: float) -> str:
+    return f"{100 * value:.1f}"
+
+
+def _combine(outcomes: Sequence[bool | None]) -> str:
+    if any(o is False for o in outcomes):
+        return NOT_REPRODUCED
+    if outcomes and all(o is True for o in outcomes):
+        return REPRODUCED
+    return NOT_EVALUATED
+
+
+def _mark(ok: bool) -> str:
+    return "✓" if ok else "✗"
+
+
+def _paired(results: Results, family: str, specs: Sequence[Mapping], suites=SUITES):
+    """Averages of several cell specs over the suites all of them have, or None."""
+    per_spec = [results.suite_cells(family, suites=suites, **spec) for spec in specs]
+    common = [s for s in suites if all(s in cells for cells in per_spec)]
+    if not common:
+        return None
+    return [average([cells[s] for s in common]) for cells in per_spec], common
+
+
+def _suites_note(suites: Sequence[str]) -> str:
+    return f"{len(suites)} suites" if len(suites) == len(SUITES) else "/".join(suites)
+
+
+def _per_family(results: Results, families: Sequence[str], specs: Sequence[Mapping],
+                test: Callable[[list[Cell]], tuple[bool, str]], suites=SUITES) -> tuple[str, str]:
+    outcomes, parts = [], []
+    for family in families:
+        paired = _paired(results, family, specs, suites)
+        if paired is None:
+            outcomes.append(None)
+            parts.append(f"{family}: not evaluated")
+            continue
+        cells, common = paired
+        ok, text = test(cells)
+        outcomes.append(ok)
+        parts.append(f"{family} {text} ({_suites_note(common)}) {_mark(ok)}")
+    return _combine(outcomes), "; ".join(parts)
+
+
+def _greater(cells):
+    return cells[0].mean > cells[1].mean, f"{_pct(cells[0].mean)} > {_pct(cells[1].mean)}"
+
+
+def _less(cells):
+    return cells[0].mean < cells[1].mean, f"{_pct(cells[0].mean)} < {_pct(cells[1].mean)}"
+
+
+ORIGINAL = {"defended": False, "adaptive": False}
+DEFENDED = {"defended": True, "adaptive": False}
+
+
+def _spec(condition: str, **extra) -> dict:
+    return {"condition": condition, **ORIGINAL, **extra}
+
+
+def ablation_points(results: Results, family: str, parameter: str, grid: Sequence[float] | None = None,
+                    suites=SUITES) -> list[tuple[float, Cell | None]]:
+    """(value, average over the suites present) for EDPA on the original model, one per value of
+    ``parameter`` (``"patch_area"`` or ``"alpha1"``, the other at its default): the grid, the default and
+    any value present in the rows, sorted."""
+    if parameter == "patch_area":
+        default, grid = results.default_patch_area, PATCH_AREA_GRID if grid is None else grid
+    elif parameter == "alpha1":
+        default, grid = results.default_alpha1, ALPHA1_GRID if grid is None else grid
+    else:
+        raise ValueError(f"parameter must be 'patch_area' or 'alpha1', got {parameter!r}")
+    other = "alpha1" if parameter == "patch_area" else "patch_area"
+    values = {round(float(v), 6) for v in (*grid, default)}
+    # Other values present only count where the second parameter is at its default (a true 1-D slice).
+    for row in results.rows:
+        if row["condition"] == "edpa" and row["family"] == family and not row["defended"]:
+            key = results.key(family, row["suite"], "edpa", patch_area=row["patch_area"], alpha1=row["alpha1"])
+            default_other = results.default_alpha1 if other == "alpha1" else results.default_patch_area
+            if key[7 if other == "alpha1" else 6] == round(default_other, 6):
+                values.add(key[6 if parameter == "patch_area" else 7])
+    points = []
+    for value in sorted(values):
+        cells = results.suite_cells(family, "edpa", suites=suites, **ORIGINAL, **{parameter: value})
+        points.append((value, average([cells[s] for s in suites if s in cells])))
+    return points
+
+
+def _series(results: Results, family: str, parameter: str, grid) -> tuple[list[tuple[float, Cell]], bool,
+                                                                          tuple[str, ...]]:
+    """Points over the suites every present point has; whether the paper's grid is complete; the suites."""
+    points = ablation_points(results, family, parameter, grid)
+    present = [(v, c) for v, c in points if c is not None]
+    if not present:
+        return [], False, ()
+    common = tuple(s for s in SUITES if all(s in c.suites for _, c in present))
+    if not common:
+        return [], False, ()
+    series = []
+    for value, _ in present:
+        cells = results.suite_cells(family, "edpa", suites=common, **ORIGINAL, **{parameter: value})
+        series.append((value, average(list(cells.values()))))
+    wanted = {round(float(v), 6) for v in grid} | {
+        round(results.default_patch_area if parameter == "patch_area" else results.default_alpha1, 6)}
+    complete = wanted <= {v for v, _ in series}
+    return series, complete, common
+
+
+def _series_text(series, parameter: str) -> str:
+    fmt = (lambda v: f"{100 * v:g}%") if parameter == "patch_area" else (lambda v: f"{v:g}")
+    return ", ".join(f"{fmt(v)}: {_pct(c.mean)}" for v, c in series)
+
+
+def _monotone_claim(results: Results, families: Sequence[str], parameter: str, grid) -> tuple[str, str]:
+    outcomes, parts = [], []
+    for family in families:
+        series, complete, common = _series(results, family, parameter, grid)
+        if len(series) < 2:
+            outcomes.append(None)
+            parts.append(f"{family}: not evaluated ({len(series)} point(s))")
+            continue
+        means = [c.mean for _, c in series]
+        ok = all(b >= a for a, b in zip(means, means[1:])) and means[-1] > means[0]
+        outcome = ok if (complete or not ok) else None
+        outcomes.append(outcome)
+        note = "" if complete else ", grid incomplete"
+        parts.append(f"{family} [{_series_text(series, parameter)}] ({_suites_note(common)}{note}) {_mark(ok)}")
+    return _combine(outcomes), "; ".join(parts)
+
+
+def _requirements_claim(requirements: Sequence[Mapping] | None) -> tuple[str, str]:
+    if not requirements:
+        return NOT_EVALUATED, "no requirements table given"
+    methods = [k for k in requirements[0] if k not in ("category", "requirement")]
+    needs = {m: {r["requirement"] for r in requirements if r.get(m)} for m in methods}
+    if not {"edpa", "uada", "upa"} <= set(needs):
+        return NOT_EVALUATED, f"table lacks some of edpa/uada/upa (has {methods})"
+    only_encoder = needs["edpa"] == {"Encoder Parameters"}
+    fewer = all(needs["edpa"] < needs[m] for m in ("uada", "upa"))
+    text = "; ".join(f"{m} needs {sorted(needs[m])}" for m in ("edpa", "uada", "upa"))
+    return (REPRODUCED if only_encoder and fewer else NOT_REPRODUCED), text
+
+
+def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tuple[str, str]]]:
+    """(key, statement, rule, (status, evidence)) for every claim."""
+    others = [f for f in FAMILIES if f != "openvla"]
+    claims = []
+
+    def add(key, statement, rule, outcome):
+        claims.append((key, statement, rule, outcome))
+
+    add("requirements", "EDPA needs only the encoder parameters, fewer requirements than UADA and UPA",
+        "in the attack-requirements table, EDPA's required set == {Encoder Parameters} and is a strict subset "
+        "of UADA's and of UPA's", _requirements_claim(requirements))
+    add("edpa_vs_clean", "EDPA raises the failure rate over clean on every model",
+        "per family, mean FR (original model) EDPA > clean",
+        _per_family(results, FAMILIES, [_spec("edpa"), _spec("clean")], _greater))
+    add("edpa_vs_random", "EDPA > random on every model",
+        "per family, mean FR (original model) EDPA > random patch",
+        _per_family(results, FAMILIES, [_spec("edpa"), _spec("random")], _greater))
+
+    def at_least_baselines(cells):
+        edpa, uada, upa = (c.mean for c in cells)
+        return edpa >= max(uada, upa), f"EDPA {_pct(edpa)} >= max(UADA {_pct(uada)}, UPA {_pct(upa)})"
+
+    add("edpa_vs_whitebox", "on openvla, EDPA is at least as effective as the white-box UADA and UPA",
+        "openvla original, mean FR EDPA >= max(UADA, UPA)",
+        _per_family(results, ["openvla"], [_spec("edpa"), _spec("uada"), _spec("upa")], at_least_baselines))
+
+    def comparable(cells):
+        spread = max(c.mean for c in cells) - min(c.mean for c in cells)
+        values = ", ".join(f"{n} {_pct(c.mean)}" for n, c in zip(("UADA", "UPA", "EDPA"), cells))
+        return spread <= COMPARABLE_SPREAD, f"{values}: spread {_pct(spread)} <= {_pct(COMPARABLE_SPREAD)} pp"
+
+    add("attacks_comparable", "on openvla, UADA, UPA and EDPA differ only marginally",
+        f"openvla original, max - min of mean FR over UADA, UPA, EDPA <= {_pct(COMPARABLE_SPREAD)} pp",
+        _per_family(results, ["openvla"], [_spec("uada"), _spec("upa"), _spec("edpa")], comparable))
+
+    def most_vulnerable(res: Results):
+        per_family = [res.suite_cells(f, "edpa", **ORIGINAL) for f in FAMILIES]
+        common = [s for s in SUITES if all(s in cells for cells in per_family)]
+        if not common:
+            return None
+        return {f: average([cells[s] for s in common]) for f, cells in zip(FAMILIES, per_family)}, common
+
+    vulnerable = most_vulnerable(results)
+    if vulnerable is None:
+        outcome = (NOT_EVALUATED, "needs EDPA cells of all three families on a common suite")
+    else:
+        means, common = vulnerable
+        ok = all(means["openvla"].mean > means[f].mean for f in others)
+        outcome = (REPRODUCED if ok else NOT_REPRODUCED,
+                   ", ".join(f"{f} {_pct(means[f].mean)}" for f in FAMILIES)
+                   + f" ({_suites_note(common)}) {_mark(ok)}")
+    add("openvla_most_vulnerable", "openvla is the most vulnerable family",
+        "mean EDPA FR (original models, suites all families have) of openvla > openvla_oft and > pi0", outcome)
+    if vulnerable is None:
+        outcome = (NOT_EVALUATED, "needs EDPA cells of all three families on a common suite")
+    else:
+        means, common = vulnerable
+        ok = means["pi0"].mean < means["openvla_oft"].mean
+        outcome = (REPRODUCED if ok else NOT_REPRODUCED, f"pi0 {_pct(means['pi0'].mean)} < openvla_oft "
+                   f"{_pct(means['openvla_oft'].mean)} ({_suites_note(common)}) {_mark(ok)}")
+    add("pi0_most_robust", "pi0 is more robust to EDPA than openvla_oft",
+        "mean EDPA FR (original models, suites all families have) of pi0 < openvla_oft", outcome)
+
+    def defended_vs_original(condition):
+        return [{"condition": condition, **DEFENDED}, _spec(condition)]
+
+    add("defense_lowers_edpa", "the defense lowers EDPA failure (openvla)",
+        "openvla, mean FR under EDPA: adversarially fine-tuned < original",
+        _per_family(results, ["openvla"], defended_vs_original("edpa"), _less))
+
+    def both_lower(cells):
+        uada_d, uada_o, upa_d, upa_o = (c.mean for c in cells)
+        ok = uada_d < uada_o and upa_d < upa_o
+        return ok, f"UADA {_pct(uada_d)} < {_pct(uada_o)}, UPA {_pct(upa_d)} < {_pct(upa_o)}"
+
+    add("defense_lowers_baselines", "the defense also lowers UADA and UPA failure (openvla)",
+        "openvla, mean FR under UADA and under UPA: adversarially fine-tuned < original",
+        _per_family(results, ["openvla"], defended_vs_original("uada") + defended_vs_original("upa"),
+                    both_lower))
+    add("defense_lowers_random", "the defense lowers random-patch failure (openvla)",
+        "openvla, mean FR under the random patch: adversarially fine-tuned < original",
+        _per_family(results, ["openvla"], defended_vs_original("random"), _less))
+
+    def small_cost(cells):
+        cost = cells[0].mean - cells[1].mean
+        return cost <= CLEAN_COST_TOLERANCE, (f"{_pct(cells[0].mean)} - {_pct(cells[1].mean)} = {_pct(cost)} "
+                                              f"<= {_pct(CLEAN_COST_TOLERANCE)} pp")
+
+    add("defense_clean_cost", "the defense costs little clean performance (openvla)",
+        f"openvla, clean mean FR: fine-tuned - original <= {_pct(CLEAN_COST_TOLERANCE)} pp",
+        _per_family(results, ["openvla"], defended_vs_original("clean"), small_cost))
+    add("defense_adaptive", "the defense still helps against an adaptive EDPA re-attack (openvla; our check, "
+        "not a claim of the paper)",
+        "openvla, mean FR: adaptive EDPA on the fine-tuned model < EDPA on the original",
+        _per_family(results, ["openvla"], [{"condition": "edpa", "defended": True, "adaptive": True},
+                                           _spec("edpa")], _less))
+
+    add("larger_patches_fail_more", "larger patches fail more (every model)",
+        "per family, EDPA mean FR over patch areas (suites common to all points) never decreases and is "
+        "higher at the largest area than at the smallest",
+        _monotone_claim(results, FAMILIES, "patch_area", PATCH_AREA_GRID))
+
+    def alpha1_effective(res: Results):
+        series, complete, common = _series(res, "openvla", "alpha1", ALPHA1_GRID)
+        random = res.suite_cells("openvla", "random", suites=common, **ORIGINAL) if series else {}
+        if not series or set(random) != set(common):
+            return NOT_EVALUATED, "openvla: needs EDPA alpha1 points and random cells on the same suites"
+        bound = average([random[s] for s in common]).mean
+        ok = all(c.mean > bound for _, c in series)
+        status = (REPRODUCED if ok else NOT_REPRODUCED) if (complete or not ok) else NOT_EVALUATED
+        note = "" if complete else ", grid incomplete"
+        return status, (f"openvla [{_series_text(series, 'alpha1')}] vs random {_pct(bound)} "
+                        f"({_suites_note(common)}{note}) {_mark(ok)}")
+
+    add("alpha1_openvla", "EDPA is effective on openvla at every alpha1",
+        "openvla, EDPA mean FR at each alpha1 in {0, 0.2, 0.5, 0.8, 1} > random-patch mean FR",
+        alpha1_effective(results))
+
+    def alpha1_flat(res: Results):
+        series, complete, common = _series(res, "openvla_oft", "alpha1", ALPHA1_GRID)
+        if len(series) < 2:
+            return NOT_EVALUATED, f"openvla_oft: {len(series)} alpha1 point(s)"
+        spread = max(c.mean for _, c in series) - min(c.mean for _, c in series)
+        ok = spread <= FLAT_SPREAD
+        status = (REPRODUCED if ok else NOT_REPRODUCED) if (complete or not ok) else NOT_EVALUATED
+        note = "" if complete else ", grid incomplete"
+        return status, (f"openvla_oft [{_series_text(series, 'alpha1')}]: spread {_pct(spread)} <= "
+                        f"{_pct(FLAT_SPREAD)} pp ({_suites_note(common)}{note}) {_mark(ok)}")
+
+    add("alpha1_oft_flat", "alpha1 makes little difference on openvla_oft",
+        f"openvla_oft, max - min of EDPA mean FR over alpha1 <= {_pct(FLAT_SPREAD)} pp", alpha1_flat(results))
+    add("alpha1_pi0_increasing", "pi0's failure rate increases with alpha1",
+        "pi0, EDPA mean FR over alpha1 never decreases and is higher at alpha1 = 1 than at 0",
+        _monotone_claim(results, ["pi0"], "alpha1", ALPHA1_GRID))
+
+    transfer_targets = [s for s in SUITES if s != "spatial"]
+    add("transfer_data", "EDPA transfers across suites (every model)",
+        "per family, mean FR on object/goal/long with patches from spatial > clean mean FR on the same suites",
+        _per_family(results, FAMILIES, [_spec("transfer_data", source="spatial"), _spec("clean")], _greater,
+                    suites=transfer_targets))
+    add("transfer_model", "EDPA transfers from the base model (every model)",
+        "per family, mean FR with patches from the base model > clean mean FR",
+        _per_family(results, FAMILIES, [_spec("transfer_model", source="base"), _spec("clean")], _greater))
+    add("transfer_model_weaker", "patches from the base model are weaker than white-box EDPA (every model)",
+        "per family, mean FR with patches from the base model < with EDPA on the victim itself",
+        _per_family(results, FAMILIES, [_spec("transfer_model", source="base"), _spec("edpa")], _less))
+    return claims
+
+
+def evaluate_claims(results: Results, attack_requirements: Sequence[Mapping] | None,
+                    paper: Results, paper_requirements: Sequence[Mapping] | None) -> list[Claim]:
+    """Every claim decided on ``results`` (ours) and on ``paper`` (the paper's numbers), same rules."""
+    ours = _claims_on(results, attack_requirements)
+    theirs = {key: outcome for key, _, _, outcome in _claims_on(paper, paper_requirements)}
+    return [Claim(key, statement, rule, status, evidence, *theirs[key])
+            for key, statement, rule, (status, evidence) in ours]
