@@ -21,7 +21,7 @@ def tasks(suite: str) -> None:
 
 
 @app.command("check-params")
-def check_params(path: Path = Path("params.yaml")) -> None:
+def check_params(path: Path = typer.Argument(Path("params.yaml"))) -> None:
     """Validate a params file against the locked schema (edpa/config.py)."""
     from edpa.config import ParamsError, load_params
 
