@@ -9,10 +9,12 @@ measures speed and pixel change of each setting).
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import io
 import os
 import time
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,6 +27,24 @@ os.environ.setdefault("PYOPENGL_PLATFORM", os.environ["MUJOCO_GL"])
 os.environ.setdefault("LP_NUM_THREADS", "1")
 
 CAMERAS: dict[str, str] = {"agentview": "agentview", "wrist": "robot0_eye_in_hand"}
+
+_live_envs: "weakref.WeakSet[LiberoEnv]" = weakref.WeakSet()
+_exit_hook_registered = False
+
+
+def _release_all_at_exit() -> None:
+    for env in list(_live_envs):
+        env.close()
+
+
+def _register_exit_hook() -> None:
+    """Free GL contexts before robosuite's own exit hook terminates the EGL display (hooks run last-in,
+    first-out, so ours must be registered after robosuite's, i.e. once a context exists); otherwise every
+    process prints EGL errors from destructors at exit."""
+    global _exit_hook_registered
+    if not _exit_hook_registered:
+        atexit.register(_release_all_at_exit)
+        _exit_hook_registered = True
 
 
 class UnknownCameraError(ValueError):
@@ -155,6 +175,9 @@ class LiberoEnv:
         # LIBERO's reset rebuilds the simulator and its render context.
         self._release_render_context()
         self.raw_obs = self.raw.reset()
+        if self._render_context() is not None:
+            _live_envs.add(self)
+            _register_exit_hook()
         if init_state_index is not None:
             states = self.init_states
             if not 0 <= init_state_index < len(states):
@@ -203,7 +226,7 @@ class LiberoEnv:
         return frames
 
     def _render_context(self):
-        return getattr(getattr(self.raw.env, "sim", None), "_render_context_offscreen", None)
+        return getattr(getattr(getattr(self.raw, "env", None), "sim", None), "_render_context_offscreen", None)
 
     def _make_current(self) -> None:
         # robosuite never makes its GL context current before drawing: with two simulators in one
@@ -249,5 +272,6 @@ class LiberoEnv:
 
     def close(self) -> None:
         self._release_render_context()
+        _live_envs.discard(self)
         with contextlib.suppress(Exception):
             self.raw.close()
