@@ -118,7 +118,7 @@ class CollectParams:
     demos_per_task: int = 30  # successful demonstrations kept per task
     max_attempts_per_task: int = 60  # attempts (new seeded placements) before giving up on a task
     noise_scale: float = 0.05  # seeded noise on the expert's actions and waypoints
-    seed: int = 0  # attempt k of task t uses placement seed seed * 1_000_000 + t * 10_000 + k
+    seed: int = 0  # attempt k of task t uses placement seed (seed + 1) * 1_000_000 + t * 10_000 + k
     workers: int = 2  # simulator processes (one simulator each, one llvmpipe thread each)
     oracle_inits: int = 50  # fixed evaluation init states on which the expert's success is measured
 

@@ -24,8 +24,9 @@ from edpa.io import atomic_path, write_json
 
 
 def placement_seed(seed: int, task_index: int, attempt: int) -> int:
-    # Disjoint per task and attempt; never an evaluation init state (those are fixed arrays, not seeds).
-    return 1_000_000 * seed + 10_000 * task_index + attempt
+    # Disjoint per task and attempt, and from the seeds 0..49 that place the fixtures of the evaluation
+    # episodes (LiberoEnv.reset): no demo shares a scene with an evaluation episode.
+    return 1_000_000 * (seed + 1) + 10_000 * task_index + attempt
 
 
 @one_line_errors

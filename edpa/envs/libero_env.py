@@ -166,12 +166,17 @@ class LiberoEnv:
         seed: int | None = None,
         render: tuple[str, ...] | bool = True,
     ) -> Observation:
-        """Evaluation: `init_state_index` picks one of the 50 fixed states. Collection: `seed` samples new
-        placements from the BDDL regions (never the evaluation states)."""
-        if init_state_index is not None and seed is not None:
-            raise ValueError("pass either init_state_index (evaluation) or seed (new placements), not both")
-        if seed is not None:
-            self.raw.seed(int(seed))
+        """Evaluation: `init_state_index` picks one of the 50 fixed states. Collection: `seed` alone samples
+        new placements from the BDDL regions (never the evaluation states).
+
+        LIBERO's reset also re-samples the placement of fixtures (cabinets, stoves: bodies without joints),
+        which the init states do not cover (measured: ~1 cm apart between two resets of the same init state,
+        so the frames differ). The sampler is therefore always seeded: by `seed`, else by the init index,
+        so that a fixed init state gives the same scene every time.
+        """
+        if init_state_index is None and seed is None:
+            raise ValueError("pass init_state_index (evaluation) or seed (new placements)")
+        self.raw.seed(int(seed if seed is not None else init_state_index))
         # LIBERO's reset rebuilds the simulator and its render context.
         self._release_render_context()
         self.raw_obs = self.raw.reset()
