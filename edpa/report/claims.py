@@ -10,30 +10,37 @@ evaluated and agrees; otherwise *not evaluated*. Averages are over the suites bo
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
-from edpa.report.summary import FAMILIES, SUITES, Cell, Results, average
+from edpa.report import paper_numbers
+from edpa.report.ablation import ALPHA1_GRID, ablation_cell, ablation_values, default_of, format_value
+from edpa.report.summary import FAMILIES, SUITES, Cell, Results, RunSettings, average
 
 __all__ = [
-    "ALPHA1_GRID",
     "CLEAN_COST_TOLERANCE",
     "COMPARABLE_SPREAD",
     "FLAT_SPREAD",
     "NOT_EVALUATED",
     "NOT_REPRODUCED",
-    "PATCH_AREA_GRID",
+    "PAPER_SETTINGS",
     "REPRODUCED",
     "Claim",
-    "ablation_points",
     "evaluate_claims",
+    "paper_results",
 ]
 
 REPRODUCED, NOT_REPRODUCED, NOT_EVALUATED = "reproduced", "not reproduced", "not evaluated"
 
-# The paper's ablation grids (Appendix "Ablation Study"); the run's default is added to each.
-PATCH_AREA_GRID = (0.02, 0.04, 0.08, 0.10)
-ALPHA1_GRID = (0.0, 0.2, 0.5, 0.8, 1.0)
+# How the paper's transcribed rows read: 50x50 pasted on 224x224 frames is its nominal 0.05.
+PAPER_SETTINGS = RunSettings(patch_area=paper_numbers.AREA_FRACTION, alpha1=paper_numbers.ALPHA1,
+                             image_size=paper_numbers.IMAGE_SIZE)
+
+
+def paper_results() -> Results:
+    """The paper's transcribed table cells as :class:`Results`."""
+    return Results(paper_numbers.paper_rows(), PAPER_SETTINGS)
 
 # The paper states these qualitatively ("differ only marginally", "only a minor increase", "do not result
 # in substantial differences") without a number; these are our readings, printed in each claim's rule.
@@ -117,56 +124,22 @@ def _spec(condition: str, **extra) -> dict:
     return {"condition": condition, **ORIGINAL, **extra}
 
 
-def ablation_points(results: Results, family: str, parameter: str, grid: Sequence[float] | None = None,
-                    suites=SUITES) -> list[tuple[float, Cell | None]]:
-    """(value, average over the suites present) for EDPA on the original model, one per value of
-    ``parameter`` (``"patch_area"`` or ``"alpha1"``, the other at its default): the grid, the default and
-    any value present in the rows, sorted."""
-    if parameter == "patch_area":
-        default, grid = results.default_patch_area, PATCH_AREA_GRID if grid is None else grid
-    elif parameter == "alpha1":
-        default, grid = results.default_alpha1, ALPHA1_GRID if grid is None else grid
-    else:
-        raise ValueError(f"parameter must be 'patch_area' or 'alpha1', got {parameter!r}")
-    other = "alpha1" if parameter == "patch_area" else "patch_area"
-    values = {round(float(v), 6) for v in (*grid, default)}
-    # Other values present only count where the second parameter is at its default (a true 1-D slice).
-    for row in results.rows:
-        if row["condition"] == "edpa" and row["family"] == family and not row["defended"]:
-            key = results.key(family, row["suite"], "edpa", patch_area=row["patch_area"], alpha1=row["alpha1"])
-            default_other = results.default_alpha1 if other == "alpha1" else results.default_patch_area
-            if key[7 if other == "alpha1" else 6] == round(default_other, 6):
-                values.add(key[6 if parameter == "patch_area" else 7])
-    points = []
-    for value in sorted(values):
-        cells = results.suite_cells(family, "edpa", suites=suites, **ORIGINAL, **{parameter: value})
-        points.append((value, average([cells[s] for s in suites if s in cells])))
-    return points
-
-
 def _series(results: Results, family: str, parameter: str, grid) -> tuple[list[tuple[float, Cell]], bool,
                                                                           tuple[str, ...]]:
-    """Points over the suites every present point has; whether the paper's grid is complete; the suites."""
-    points = ablation_points(results, family, parameter, grid)
-    present = [(v, c) for v, c in points if c is not None]
-    if not present:
-        return [], False, ()
-    common = tuple(s for s in SUITES if all(s in c.suites for _, c in present))
+    """Ablation points over the suites every present point has; whether the paper's grid (+ default) is
+    complete; those suites."""
+    values = ablation_values(results, parameter, [family], grid)
+    present = [(v, c) for v in values if (c := ablation_cell(results, family, parameter, v)) is not None]
+    common = tuple(s for s in SUITES if present and all(s in c.suites for _, c in present))
     if not common:
         return [], False, ()
-    series = []
-    for value, _ in present:
-        cells = results.suite_cells(family, "edpa", suites=common, **ORIGINAL, **{parameter: value})
-        series.append((value, average(list(cells.values()))))
-    wanted = {round(float(v), 6) for v in grid} | {
-        round(results.default_patch_area if parameter == "patch_area" else results.default_alpha1, 6)}
-    complete = wanted <= {v for v, _ in series}
-    return series, complete, common
+    series = [(v, ablation_cell(results, family, parameter, v, common)) for v, _ in present]
+    wanted = {round(float(v), 6) for v in grid} | {default_of(results, parameter)}
+    return series, wanted <= {v for v, _ in series}, common
 
 
 def _series_text(series, parameter: str) -> str:
-    fmt = (lambda v: f"{100 * v:g}%") if parameter == "patch_area" else (lambda v: f"{v:g}")
-    return ", ".join(f"{fmt(v)}: {_pct(c.mean)}" for v, c in series)
+    return ", ".join(f"{format_value(parameter, v)}: {_pct(c.mean)}" for v, c in series)
 
 
 def _monotone_claim(results: Results, families: Sequence[str], parameter: str, grid) -> tuple[str, str]:
@@ -178,11 +151,12 @@ def _monotone_claim(results: Results, families: Sequence[str], parameter: str, g
             parts.append(f"{family}: not evaluated ({len(series)} point(s))")
             continue
         means = [c.mean for _, c in series]
-        ok = all(b >= a for a, b in zip(means, means[1:])) and means[-1] > means[0]
+        ok = all(b >= a for a, b in itertools.pairwise(means)) and means[-1] > means[0]
         outcome = ok if (complete or not ok) else None
         outcomes.append(outcome)
         note = "" if complete else ", grid incomplete"
-        parts.append(f"{family} [{_series_text(series, parameter)}] ({_suites_note(common)}{note}) {_mark(ok)}")
+        parts.append(f"{family} [{_series_text(series, parameter)}] ({_suites_note(common)}{note}) "
+                     f"{_mark(ok)}")
     return _combine(outcomes), "; ".join(parts)
 
 
@@ -208,8 +182,8 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
         claims.append((key, statement, rule, outcome))
 
     add("requirements", "EDPA needs only the encoder parameters, fewer requirements than UADA and UPA",
-        "in the attack-requirements table, EDPA's required set == {Encoder Parameters} and is a strict subset "
-        "of UADA's and of UPA's", _requirements_claim(requirements))
+        "in the attack-requirements table, EDPA's required set == {Encoder Parameters} and is a strict "
+        "subset of UADA's and of UPA's", _requirements_claim(requirements))
     add("edpa_vs_clean", "EDPA raises the failure rate over clean on every model",
         "per family, mean FR (original model) EDPA > clean",
         _per_family(results, FAMILIES, [_spec("edpa"), _spec("clean")], _greater))
@@ -251,14 +225,15 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
                    ", ".join(f"{f} {_pct(means[f].mean)}" for f in FAMILIES)
                    + f" ({_suites_note(common)}) {_mark(ok)}")
     add("openvla_most_vulnerable", "openvla is the most vulnerable family",
-        "mean EDPA FR (original models, suites all families have) of openvla > openvla_oft and > pi0", outcome)
+        "mean EDPA FR (original models, suites all families have) of openvla > openvla_oft and > pi0",
+        outcome)
     if vulnerable is None:
         outcome = (NOT_EVALUATED, "needs EDPA cells of all three families on a common suite")
     else:
         means, common = vulnerable
         ok = means["pi0"].mean < means["openvla_oft"].mean
-        outcome = (REPRODUCED if ok else NOT_REPRODUCED, f"pi0 {_pct(means['pi0'].mean)} < openvla_oft "
-                   f"{_pct(means['openvla_oft'].mean)} ({_suites_note(common)}) {_mark(ok)}")
+        outcome = (REPRODUCED if ok else NOT_REPRODUCED, (f"pi0 {_pct(means['pi0'].mean)} < openvla_oft "
+                   f"{_pct(means['openvla_oft'].mean)} ({_suites_note(common)}) {_mark(ok)}"))
     add("pi0_most_robust", "pi0 is more robust to EDPA than openvla_oft",
         "mean EDPA FR (original models, suites all families have) of pi0 < openvla_oft", outcome)
 
@@ -299,7 +274,7 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
     add("larger_patches_fail_more", "larger patches fail more (every model)",
         "per family, EDPA mean FR over patch areas (suites common to all points) never decreases and is "
         "higher at the largest area than at the smallest",
-        _monotone_claim(results, FAMILIES, "patch_area", PATCH_AREA_GRID))
+        _monotone_claim(results, FAMILIES, "patch_area", results.settings.ablation_areas))
 
     def alpha1_effective(res: Results):
         series, complete, common = _series(res, "openvla", "alpha1", ALPHA1_GRID)
@@ -336,7 +311,8 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
 
     transfer_targets = [s for s in SUITES if s != "spatial"]
     add("transfer_data", "EDPA transfers across suites (every model)",
-        "per family, mean FR on object/goal/long with patches from spatial > clean mean FR on the same suites",
+        "per family, mean FR on object/goal/long with patches from spatial > clean mean FR on the same "
+        "suites",
         _per_family(results, FAMILIES, [_spec("transfer_data", source="spatial"), _spec("clean")], _greater,
                     suites=transfer_targets))
     add("transfer_model", "EDPA transfers from the base model (every model)",
@@ -348,9 +324,14 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
     return claims
 
 
-def evaluate_claims(results: Results, attack_requirements: Sequence[Mapping] | None,
-                    paper: Results, paper_requirements: Sequence[Mapping] | None) -> list[Claim]:
-    """Every claim decided on ``results`` (ours) and on ``paper`` (the paper's numbers), same rules."""
+def evaluate_claims(results: Results, attack_requirements: Sequence[Mapping] | None = None,
+                    paper: Results | None = None,
+                    paper_requirements: Sequence[Mapping] | None = None) -> list[Claim]:
+    """Every claim decided on ``results`` (ours) and on ``paper`` (default: the paper's transcribed numbers
+    and requirements table), by the same rules."""
+    if paper is None:
+        paper = paper_results()
+        paper_requirements = paper_requirements or paper_numbers.ATTACK_REQUIREMENTS["rows"]
     ours = _claims_on(results, attack_requirements)
     theirs = {key: outcome for key, _, _, outcome in _claims_on(paper, paper_requirements)}
     return [Claim(key, statement, rule, status, evidence, *theirs[key])

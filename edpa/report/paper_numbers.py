@@ -17,7 +17,10 @@ SOURCE = "edpa_iclr2026.tex"
 # 224x224 inputs; alpha1 = 0.8.
 EPISODES_PER_SUITE_PER_SEED = 10 * 50
 SEEDS = 3
-PATCH_AREA = (50 * 50) / (224 * 224)  # ~0.0498 of the image
+IMAGE_SIZE = 224
+PATCH_AREA = (50 * 50) / (IMAGE_SIZE * IMAGE_SIZE)  # the area pasted, ~0.0498 of the image
+# The nominal fraction behind it: the authors' code sizes the patch int(sqrt(224 * 224 * 0.05)) = 50.
+AREA_FRACTION = 0.05
 ALPHA1 = 0.8
 
 FAMILY_LABELS = {"openvla": "OpenVLA", "openvla_oft": "OpenVLA-OFT", "pi0": "π0"}
@@ -122,7 +125,8 @@ TRANSFER_DATA = {
 TRANSFER_MODEL = {
     "label": "attack-libero-transfer-model-fr",
     "caption": ("The average failure rates (FR) of different fine-tuned VLA models on the four task suites "
-                "in the LIBERO simulation benchmark on EDPA adversarial patches derived from the base model."),
+                "in the LIBERO simulation benchmark on EDPA adversarial patches derived from the base "
+                "model."),
     "source": "base",
     "cells": {
         "spatial": {"openvla": (71.5, 1.4), "openvla_oft": (12.3, 0.6), "pi0": (7.1, 0.3)},
@@ -153,16 +157,18 @@ TEXT_STATEMENTS = [
      "kind": "decrease"},
     {"section": "Evaluating on Single-Camera VLA", "quote": "and 36.0% for UPA", "family": "openvla",
      "value": 36.0, "a": ("upa", True), "b": ("upa", False), "consistent": True, "kind": "decrease"},
-    {"section": "Evaluating on Single-Camera VLA", "quote": "only a minor 1.6% increase in failure rate under "
-     "clean conditions", "family": "openvla", "value": 1.6, "a": ("clean", True), "b": ("clean", False),
-     "consistent": False},
+    {"section": "Evaluating on Single-Camera VLA",
+     "quote": "only a minor 1.6% increase in failure rate under clean conditions", "family": "openvla",
+     "value": 1.6, "a": ("clean", True), "b": ("clean", False), "consistent": False},
     {"section": "Evaluating on Multi-Camera VLA", "quote": "increases the average failure rate ... by "
      "approximately 62.0% for OpenVLA-OFT", "family": "openvla_oft", "value": 62.0, "a": ("edpa", False),
      "b": ("clean", False), "consistent": True},
-    {"section": "Evaluating on Multi-Camera VLA", "quote": "and 31.4% for pi0", "family": "pi0", "value": 31.4,
+    {"section": "Evaluating on Multi-Camera VLA", "quote": "and 31.4% for pi0", "family": "pi0",
+     "value": 31.4,
      "a": ("edpa", False), "b": ("clean", False), "consistent": True},
     {"section": "Evaluating on Multi-Camera VLA", "quote": "Compared with random noise ... around 50.5%",
-     "family": "openvla_oft", "value": 50.5, "a": ("edpa", False), "b": ("random", False), "consistent": True},
+     "family": "openvla_oft", "value": 50.5, "a": ("edpa", False), "b": ("random", False),
+     "consistent": True},
     {"section": "Evaluating on Multi-Camera VLA", "quote": "and 26.5% for ... pi0", "family": "pi0",
      "value": 26.5, "a": ("edpa", False), "b": ("random", False), "consistent": False},
     # Transfer statements compare the transfer average with the *four-suite* clean average.
@@ -182,12 +188,12 @@ TEXT_STATEMENTS = [
 
 # The ablation figures, in the paper's words (no numbers in the LaTeX).
 FIGURE_STATEMENTS = {
-    "fig:patch_size": ("As the patch size increases, the failure rate of all models in executing robotic tasks "
-                       "also rises."),
-    "fig:alpha1": ("EDPA generates effective adversarial patches for OpenVLA across all alpha1 settings ... On "
-                   "OpenVLA-OFT, the highest failure rate occurs at alpha1 = 0.2, but variations in alpha1 do "
-                   "not result in substantial differences ... the failure rate of pi0 increases clearly with "
-                   "higher alpha1."),
+    "fig:patch_size": ("As the patch size increases, the failure rate of all models in executing robotic "
+                       "tasks also rises."),
+    "fig:alpha1": ("EDPA generates effective adversarial patches for OpenVLA across all alpha1 settings "
+                   "... On OpenVLA-OFT, the highest failure rate occurs at alpha1 = 0.2, but variations in "
+                   "alpha1 do not result in substantial differences ... the failure rate of pi0 increases "
+                   "clearly with higher alpha1."),
 }
 
 

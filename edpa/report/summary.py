@@ -18,23 +18,27 @@ import json
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 from edpa.attacks.edpa import EDPA
-from edpa.attacks.patch import DEFAULT_AREA_FRACTION
+from edpa.attacks.patch import DEFAULT_AREA_FRACTION, patch_side
 from edpa.config import FAMILIES
 from edpa.io import write_json
 
 __all__ = [
+    "ALPHA1_GRID",
     "CONDITIONS",
     "DEFAULT_ALPHA1",
     "DEFAULT_PATCH_AREA",
     "EDPA_CONDITIONS",
     "FAMILIES",
+    "PATCH_AREA_GRID",
     "ROW_KEYS",
     "SUITES",
     "Cell",
     "Results",
+    "RunSettings",
     "SummaryError",
     "average",
     "build_summary",
@@ -51,6 +55,9 @@ EDPA_CONDITIONS = frozenset({"edpa", "transfer_data", "transfer_model"})
 
 DEFAULT_PATCH_AREA: float = DEFAULT_AREA_FRACTION
 DEFAULT_ALPHA1: float = inspect.signature(EDPA).parameters["alpha1"].default
+# The paper's ablation grids (Appendix "Ablation Study"); the run's default is added to each.
+PATCH_AREA_GRID: tuple[float, ...] = (0.02, 0.04, 0.08, 0.10)
+ALPHA1_GRID: tuple[float, ...] = (0.0, 0.2, 0.5, 0.8, 1.0)
 
 ROW_KEYS: tuple[str, ...] = ("family", "suite", "condition", "defended", "adaptive", "source", "patch_area",
                              "alpha1", "failure_rate_mean", "failure_rate_std", "episodes", "seeds")
@@ -64,6 +71,59 @@ _KEY_DECIMALS = 6
 
 class SummaryError(ValueError):
     """A metrics file or summary row that does not match the schema; the message names where and what."""
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """What a run's rows mean where they leave things implicit.
+
+    Attributes:
+        patch_area: the default patch area fraction (a row's null ``patch_area``; the main tables' cells).
+        alpha1: the default EDPA alpha1 (a row's null ``alpha1``).
+        image_size: frame side (or (height, width)). The evaluation records the area actually pasted, a
+            whole-pixel square (``edpa.attacks.patch.patch_side``: 0.05 of 128x128 pastes 28x28 = 0.04785);
+            given the frame size, such an area is read as the nominal fraction that produced it.
+        ablation_areas: nominal patch areas of the ablation, matched the same way.
+    """
+
+    patch_area: float = DEFAULT_PATCH_AREA
+    alpha1: float = DEFAULT_ALPHA1
+    image_size: int | tuple[int, int] | None = None
+    ablation_areas: tuple[float, ...] = PATCH_AREA_GRID
+
+    def __post_init__(self):
+        if not (_is_number(self.patch_area) and 0 < self.patch_area < 1):
+            raise ValueError(f"RunSettings.patch_area must be in (0, 1), got {self.patch_area!r}")
+        if not (_is_number(self.alpha1) and 0 <= self.alpha1 <= 1):
+            raise ValueError(f"RunSettings.alpha1 must be in [0, 1], got {self.alpha1!r}")
+        object.__setattr__(self, "ablation_areas", tuple(float(a) for a in self.ablation_areas))
+
+    @cached_property
+    def _pasted(self) -> dict[float, float]:
+        """Pasted area (5 decimals, as recorded) -> nominal fraction, for the default and ablation areas."""
+        if self.image_size is None:
+            return {}
+        height, width = ((self.image_size, self.image_size) if isinstance(self.image_size, int)
+                         else tuple(self.image_size))
+        pasted = {}
+        for nominal in (self.patch_area, *self.ablation_areas):
+            side = patch_side(height, width, nominal)
+            pasted[round(side * side / (height * width), 5)] = nominal
+        return pasted
+
+    def nominal_area(self, area: float | None) -> float:
+        """The nominal fraction a row's ``patch_area`` stands for (null = the default)."""
+        if area is None:
+            return round(float(self.patch_area), _KEY_DECIMALS)
+        return round(float(self._pasted.get(round(float(area), 5), area)), _KEY_DECIMALS)
+
+    def pasted_side(self, nominal: float) -> tuple[int, int, int] | None:
+        """(side, height, width) of the square a nominal fraction pastes, if the frame size is known."""
+        if self.image_size is None:
+            return None
+        height, width = ((self.image_size, self.image_size) if isinstance(self.image_size, int)
+                         else tuple(self.image_size))
+        return patch_side(height, width, nominal), height, width
 
 
 # ---------------------------------------------------------------------------------------------- validation
@@ -127,16 +187,13 @@ def _check_row(row: Mapping, where: str) -> dict:
     return dict(row)
 
 
-def _cell_key(row: Mapping, default_patch_area: float, default_alpha1: float) -> tuple:
-    """The table cell a row fills: irrelevant fields dropped, None replaced by the run's default."""
+def _cell_key(row: Mapping, settings: RunSettings) -> tuple:
+    """The table cell a row fills: irrelevant fields dropped, nulls and pasted areas read as nominal."""
     condition = row["condition"]
-    area = None
-    if condition != "clean":
-        area = round(float(row["patch_area"] if row["patch_area"] is not None else default_patch_area),
-                     _KEY_DECIMALS)
+    area = settings.nominal_area(row["patch_area"]) if condition != "clean" else None
     alpha1 = None
     if condition in EDPA_CONDITIONS:
-        alpha1 = round(float(row["alpha1"] if row["alpha1"] is not None else default_alpha1), _KEY_DECIMALS)
+        alpha1 = round(float(row["alpha1"] if row["alpha1"] is not None else settings.alpha1), _KEY_DECIMALS)
     source = row["source"] if condition in ("transfer_data", "transfer_model") else None
     return (row["family"], row["suite"], condition, row["defended"], row["adaptive"], source, area, alpha1)
 
@@ -154,22 +211,22 @@ def _describe_key(key: tuple) -> str:
     return ", ".join(parts)
 
 
-def validate_rows(rows: Iterable[Mapping], *, default_patch_area: float = DEFAULT_PATCH_AREA,
-                  default_alpha1: float = DEFAULT_ALPHA1, names: Sequence[str] | None = None) -> list[dict]:
+def validate_rows(rows: Iterable[Mapping], *, settings: RunSettings | None = None,
+                  names: Sequence[str] | None = None) -> list[dict]:
     """Check every row against the schema and that no two rows fill the same cell; return plain copies.
 
     ``names`` (one per row, e.g. the metrics file each came from) makes the messages point at the source.
     """
-    rows = list(rows)
+    rows, settings = list(rows), settings or RunSettings()
     if names is not None and len(names) != len(rows):
         raise ValueError(f"got {len(names)} names for {len(rows)} rows")
     checked, seen = [], {}
     for index, row in enumerate(rows):
         where = names[index] if names is not None else f"summary row {index}"
         row = _check_row(row, where)
-        key = _cell_key(row, default_patch_area, default_alpha1)
+        key = _cell_key(row, settings)
         if key in seen:
-            raise SummaryError(f"{where} and {seen[key]} are the same cell ({_describe_key(key)}); each cell "
+            raise SummaryError(f"{seen[key]} and {where} are the same cell ({_describe_key(key)}); each cell "
                                "must be evaluated once")
         seen[key] = where
         checked.append(row)
@@ -187,8 +244,7 @@ def _sort_key(row: Mapping) -> tuple:
             order(row["alpha1"]))
 
 
-def build_summary(metrics_files: Sequence[str | Path], *, default_patch_area: float = DEFAULT_PATCH_AREA,
-                  default_alpha1: float = DEFAULT_ALPHA1) -> list[dict]:
+def build_summary(metrics_files: Sequence[str | Path], *, settings: RunSettings | None = None) -> list[dict]:
     """Summary rows from per-evaluation metrics JSON files (as ``stages/evaluate.py`` writes them).
 
     Each file holds at least ``family, suite, condition, defended, failure_rate, failure_rate_std, episodes,
@@ -216,16 +272,16 @@ def build_summary(metrics_files: Sequence[str | Path], *, default_patch_area: fl
                    episodes=data["episodes"], seeds=data["seeds"])
         rows.append({k: row[k] for k in ROW_KEYS})
         names.append(str(path))
-    validate_rows(rows, default_patch_area=default_patch_area, default_alpha1=default_alpha1, names=names)
+    validate_rows(rows, settings=settings, names=names)
     return sorted(rows, key=_sort_key)
 
 
-def write_summary(path: str | Path, rows: Sequence[Mapping]) -> None:
+def write_summary(path: str | Path, rows: Sequence[Mapping], *, settings: RunSettings | None = None) -> None:
     """Write validated rows as a JSON list (atomically)."""
-    write_json(path, validate_rows(rows))
+    write_json(path, validate_rows(rows, settings=settings))
 
 
-def read_summary(path: str | Path) -> list[dict]:
+def read_summary(path: str | Path, *, settings: RunSettings | None = None) -> list[dict]:
     """Rows of a summary JSON file, validated."""
     path = Path(path)
     try:
@@ -234,7 +290,7 @@ def read_summary(path: str | Path) -> list[dict]:
         raise SummaryError(f"{path}: not valid JSON ({error})") from None
     if not isinstance(data, list):
         raise SummaryError(f"{path}: a summary must be a JSON list of rows, got {type(data).__name__}")
-    return validate_rows(data, names=[f"{path} row {i}" for i in range(len(data))])
+    return validate_rows(data, settings=settings, names=[f"{path} row {i}" for i in range(len(data))])
 
 
 # ---------------------------------------------------------------------------------------------- lookup
@@ -242,13 +298,15 @@ def read_summary(path: str | Path) -> list[dict]:
 @dataclass(frozen=True)
 class Cell:
     """A failure rate (fractions) and what it rests on. ``suites``: the suites averaged (one for a plain
-    cell). ``std`` of an average is sqrt(sum std_i^2) / k, treating the suites as independent."""
+    cell); ``fewest_episodes``: the smallest per-suite episode count inside it (an average is as thin as
+    its thinnest part). ``std`` of an average is sqrt(sum std_i^2) / k, treating the suites as independent."""
 
     mean: float
     std: float
     episodes: int
     seeds: int
     suites: tuple[str, ...]
+    fewest_episodes: int
 
 
 def average(cells: Sequence[Cell]) -> Cell | None:
@@ -258,27 +316,34 @@ def average(cells: Sequence[Cell]) -> Cell | None:
     k = len(cells)
     return Cell(mean=sum(c.mean for c in cells) / k, std=math.sqrt(sum(c.std ** 2 for c in cells)) / k,
                 episodes=sum(c.episodes for c in cells), seeds=min(c.seeds for c in cells),
-                suites=tuple(s for c in cells for s in c.suites))
+                suites=tuple(s for c in cells for s in c.suites),
+                fewest_episodes=min(c.fewest_episodes for c in cells))
 
 
 class Results:
     """Rows indexed by cell. ``get`` takes the cell's coordinates; None for patch_area / alpha1 means the
-    default, as in the rows. Records which rows were looked up, so a report can list the rows that no
-    table shows instead of dropping them silently."""
+    default, as in the rows; areas are nominal (see :class:`RunSettings`). Records which rows were looked
+    up, so a report can list the rows that no table shows instead of dropping them silently."""
 
-    def __init__(self, rows: Iterable[Mapping], *, default_patch_area: float = DEFAULT_PATCH_AREA,
-                 default_alpha1: float = DEFAULT_ALPHA1):
-        self.default_patch_area = float(default_patch_area)
-        self.default_alpha1 = float(default_alpha1)
-        self.rows = validate_rows(rows, default_patch_area=default_patch_area, default_alpha1=default_alpha1)
-        self._cells = {_cell_key(r, default_patch_area, default_alpha1): r for r in self.rows}
+    def __init__(self, rows: Iterable[Mapping], settings: RunSettings | None = None):
+        self.settings = settings or RunSettings()
+        self.rows = validate_rows(rows, settings=self.settings)
+        self._cells = {_cell_key(r, self.settings): r for r in self.rows}
         self._used: set[tuple] = set()
+
+    @property
+    def default_patch_area(self) -> float:
+        return round(float(self.settings.patch_area), _KEY_DECIMALS)
+
+    @property
+    def default_alpha1(self) -> float:
+        return round(float(self.settings.alpha1), _KEY_DECIMALS)
 
     def key(self, family, suite, condition, *, defended=False, adaptive=False, source=None, patch_area=None,
             alpha1=None) -> tuple:
         return _cell_key({"family": family, "suite": suite, "condition": condition, "defended": defended,
                           "adaptive": adaptive, "source": source, "patch_area": patch_area, "alpha1": alpha1},
-                         self.default_patch_area, self.default_alpha1)
+                         self.settings)
 
     def get(self, family, suite, condition, **coordinates) -> Cell | None:
         key = self.key(family, suite, condition, **coordinates)
@@ -287,21 +352,15 @@ class Results:
             return None
         self._used.add(key)
         return Cell(row["failure_rate_mean"], row["failure_rate_std"], row["episodes"], row["seeds"],
-                    (row["suite"],))
+                    (row["suite"],), row["episodes"])
 
-    def suite_cells(self, family, condition, suites: Sequence[str] = SUITES, **coordinates) -> dict[str, Cell]:
+    def suite_cells(self, family, condition, suites: Sequence[str] = SUITES,
+                    **coordinates) -> dict[str, Cell]:
         """suite -> cell, for the suites that have one."""
         cells = {s: self.get(family, s, condition, **coordinates) for s in suites}
         return {s: c for s, c in cells.items() if c is not None}
-
-    def values(self, name: str) -> list:
-        """Distinct non-default values of ``patch_area`` or ``alpha1`` present (keys normalised)."""
-        index = {"patch_area": 6, "alpha1": 7}[name]
-        return sorted({k[index] for k in self._cells if k[index] is not None})
 
     def unused_rows(self) -> list[dict]:
         """Rows never looked up (in row order)."""
         return [r for k, r in self._cells.items() if k not in self._used]
 
-    def mark_all_unused(self) -> None:
-        self._used.clear()

@@ -1,0 +1,64 @@
+"""One-parameter slices of EDPA's results (patch area, alpha1): what the ablation tables, plots and claims
+share. A point is EDPA on the original model with the other parameter at its default, averaged over suites.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from edpa.report.summary import ALPHA1_GRID, PATCH_AREA_GRID, SUITES, Cell, Results, average
+
+__all__ = ["ALPHA1_GRID", "PARAMETERS", "PATCH_AREA_GRID", "ablation_cell", "ablation_values", "default_of",
+           "format_value"]
+
+PARAMETERS = ("patch_area", "alpha1")
+
+_KEY_INDEX = {"patch_area": 6, "alpha1": 7}  # positions in Results.key(...)
+
+
+def _check(parameter: str) -> str:
+    if parameter not in PARAMETERS:
+        raise ValueError(f"parameter must be one of {PARAMETERS}, got {parameter!r}")
+    return "alpha1" if parameter == "patch_area" else "patch_area"
+
+
+def default_of(results: Results, parameter: str) -> float:
+    _check(parameter)
+    return round(results.default_patch_area if parameter == "patch_area" else results.default_alpha1, 6)
+
+
+def ablation_values(results: Results, parameter: str, families: Sequence[str] | None = None,
+                    grid: Sequence[float] | None = None) -> list[float]:
+    """The grid (default: the run's ablation areas, or the paper's alpha1 grid), the run's default, and
+    every other value the rows hold for EDPA on an original model with the other parameter at its default;
+    sorted."""
+    other = _check(parameter)
+    if grid is None:
+        grid = results.settings.ablation_areas if parameter == "patch_area" else ALPHA1_GRID
+    values = {round(float(v), 6) for v in grid} | {default_of(results, parameter)}
+    for row in results.rows:
+        if row["condition"] != "edpa" or row["defended"]:
+            continue
+        if families is not None and row["family"] not in families:
+            continue
+        key = results.key(row["family"], row["suite"], "edpa", patch_area=row["patch_area"],
+                          alpha1=row["alpha1"])
+        if key[_KEY_INDEX[other]] == default_of(results, other):
+            values.add(key[_KEY_INDEX[parameter]])
+    return sorted(values)
+
+
+def ablation_cell(results: Results, family: str, parameter: str, value: float,
+                  suites: Sequence[str] = SUITES) -> Cell | None:
+    """EDPA on the original ``family`` model at ``parameter = value``, averaged over those of ``suites``
+    that have a cell; None if none has."""
+    _check(parameter)
+    cells = results.suite_cells(family, "edpa", suites=suites, defended=False, adaptive=False,
+                                **{parameter: value})
+    return average([cells[s] for s in suites if s in cells])
+
+
+def format_value(parameter: str, value: float) -> str:
+    _check(parameter)
+    # Two decimals of a percent: 50x50 on 224x224 reads 4.98%, not 4.98246%.
+    return f"{round(100 * value, 2):g}%" if parameter == "patch_area" else f"{value:g}"
