@@ -623,3 +623,70 @@ stages:
     metrics:
       - reports/metrics/eval/${item.family}-${ablation.suite}-edpa-alpha1-${item.alpha1}.json:
           cache: false
+
+  # ---------------------------------------------------------------- report
+  report:
+    cmd: python stages/report.py
+    deps:
+      - stages/report.py
+      - edpa/report
+      - reports/metrics/eval
+      - patches
+      - models/victims
+      - data/demos/${suites[0]}
+    params:
+      - suites
+      - tasks
+      - env.image_size
+      - attack
+      - ablation
+      - baselines.methods
+      - train.families
+      - collect.demos_per_task
+      - evaluate
+      - defense
+    outs:
+      - reports/summary.json:
+          cache: false
+      - reports/tables.md:
+          cache: false
+      - reports/plots/patch_gallery.png:
+          cache: false
+      - reports/plots/attention_first_layer.png:
+          cache: false
+      - reports/plots/attention_last_layer.png:
+          cache: false
+      - reports/plots/example_frame_edpa.png:
+          cache: false
+      - reports/plots/ablation_patch_area.csv:
+          cache: false
+      - reports/plots/ablation_alpha1.csv:
+          cache: false
+      - reports/plots/ablation_patch_area.png:
+          cache: false
+      - reports/plots/ablation_alpha1.png:
+          cache: false
+
+# Declared at the top level so that `dvc metrics show/diff` and `dvc plots show` find them all.
+metrics:
+  - reports/metrics/eval
+  - reports/metrics/collect_spatial.json
+  - reports/metrics/collect_object.json
+  - reports/metrics/collect_goal.json
+  - reports/metrics/collect_long.json
+
+plots:
+  - reports/plots/ablation_patch_area.csv:
+      x: patch_area_percent
+      y: [openvla, openvla_oft, pi0]
+      title: EDPA failure rate vs patch size
+  - reports/plots/ablation_alpha1.csv:
+      x: alpha1
+      y: [openvla, openvla_oft, pi0]
+      title: EDPA failure rate vs alpha1
+  - reports/plots/ablation_patch_area.png
+  - reports/plots/ablation_alpha1.png
+  - reports/plots/patch_gallery.png
+  - reports/plots/attention_first_layer.png
+  - reports/plots/attention_last_layer.png
+  - reports/plots/example_frame_edpa.png
