@@ -18,18 +18,7 @@ from pathlib import Path
 
 from edpa.data.dataset import DemoDataset  # noqa: F401  (import cost out of the timed region)
 from edpa.evaluation import evaluate
-from edpa.models import FAMILIES, ActionStats, make_model
-
-
-def save_untrained(family: str, root: Path) -> Path:
-    import numpy as np
-
-    policy = make_model(family)
-    rng = np.random.default_rng(0)
-    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (256, 7))),
-                            ActionStats.from_array(rng.normal(size=(256, 8)), raw_dims=()))
-    policy.save(root / family)
-    return root / family
+from edpa.models import FAMILIES, save_untrained
 
 
 def main() -> None:
@@ -43,7 +32,7 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for family in args.families.split(","):
-            policy_dir = save_untrained(family, Path(tmp))
+            policy_dir = save_untrained(family, Path(tmp) / family)
             per_workers = {}
             for workers in (1, 2):
                 start = time.perf_counter()

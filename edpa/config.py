@@ -16,6 +16,8 @@ from typing import Any
 
 import yaml
 
+from edpa.envs.libero_env import RenderSettings
+
 
 class ParamsError(ValueError):
     """A params file that does not match the schema. The message names the key."""
@@ -95,19 +97,9 @@ def _check(condition: bool, key: str, message: str) -> None:
 
 
 @dataclass(frozen=True)
-class RenderParams:
-    """Offscreen renderer switches. LIBERO's default is all true; off = faster (see env_throughput)."""
-
-    multisampling: bool = False
-    reflections: bool = False
-    shadows: bool = True
-    skybox: bool = True
-
-
-@dataclass(frozen=True)
 class EnvParams:
     image_size: int = 128  # square camera resolution every policy consumes
-    render: RenderParams = field(default_factory=RenderParams)
+    render: RenderSettings = field(default_factory=RenderSettings)  # LIBERO default: all true
 
     def __post_init__(self):
         _check(16 <= self.image_size <= 640, "image_size", f"must be in [16, 640], got {self.image_size}")
@@ -295,10 +287,6 @@ class Params:
     def __post_init__(self):
         from edpa.envs.suites import SUITES
 
-        for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
-                            ("ablation.suite", [self.ablation.suite])):
-            for suite in suites:
-                _check(suite in self.suites, key, f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
 
         for suite in self.suites:
             _check(suite in SUITES, "suites", f"unknown suite {suite!r}; allowed: {', '.join(SUITES)}")
@@ -306,6 +294,10 @@ class Params:
                f"must be a non-empty list of distinct task indices, got {self.tasks}")
         for task in self.tasks:
             _check(0 <= task < 10, "tasks", f"task index {task} outside 0..9 (the 10-task suites)")
+        for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
+                            ("ablation.suite", [self.ablation.suite])):
+            for suite in suites:
+                _check(suite in self.suites, key, f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
 
 
 def load_params(path: str | Path = "params.yaml") -> Params:

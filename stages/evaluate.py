@@ -8,7 +8,6 @@ seeds) and reports/eval/<name>.episodes.json (one record per episode).
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from pathlib import Path
 
@@ -16,7 +15,6 @@ import typer
 
 from _common import load_params, one_line_errors, victim_dir
 from edpa.envs import check_suite
-from edpa.envs.libero_env import RenderSettings
 from edpa.evaluation import Condition, evaluate, summarize
 from edpa.io import write_json
 
@@ -34,7 +32,7 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
     started = time.perf_counter()
     records = evaluate(str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,
                        Condition(condition, str(patch) if patch else None, str(encoder) if encoder else None),
-                       image_size=p.env.image_size, render_settings=RenderSettings(**dataclasses.asdict(p.env.render)),
+                       image_size=p.env.image_size, render_settings=p.env.render,
                        workers=p.evaluate.workers, executor=p.evaluate.executor,
                        ray_address=p.evaluate.ray_address)
     summary = summarize(records)

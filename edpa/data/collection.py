@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from edpa.data.demos import DemoEpisode
-from edpa.envs.libero_env import LiberoEnv, quat_xyzw_to_axis_angle
+from edpa.envs.libero_env import LiberoEnv, RenderSettings, quat_xyzw_to_axis_angle
 
 
 @dataclass
@@ -71,7 +71,7 @@ class EnvSpec:
     task_index: int
     image_size: int
     cameras: tuple[str, ...]
-    render: tuple[tuple[str, bool], ...]  # RenderSettings fields, hashable
+    render: RenderSettings
 
 
 @dataclass(frozen=True)
@@ -93,10 +93,8 @@ def worker_env(spec: EnvSpec) -> LiberoEnv:
         return _worker_env[1]
     if _worker_env is not None:
         _worker_env[1].close()
-    from edpa.envs.libero_env import RenderSettings
-
     env = LiberoEnv((spec.suite, spec.task_index), image_size=spec.image_size, cameras=spec.cameras,
-                    render_settings=RenderSettings(**dict(spec.render)))
+                    render_settings=spec.render)
     _worker_env = (spec, env)
     return env
 

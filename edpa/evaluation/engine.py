@@ -25,7 +25,7 @@ class EvalJob:
     init_index: int
     seed: int
     image_size: int
-    render: tuple[tuple[str, bool], ...]
+    render: RenderSettings
 
 
 _worker_policy: tuple[tuple[str, Condition], object, object] | None = None
@@ -56,8 +56,7 @@ def evaluate(policy_dir: str, suite: str, tasks: list[int], episodes_per_task: i
              progress: bool = True, executor: str = "local", ray_address: str | None = None) -> list[EpisodeRecord]:
     if not 1 <= episodes_per_task <= 50:
         raise ValueError(f"episodes_per_task must be in [1, 50] (LIBERO has 50 fixed init states), got {episodes_per_task}")
-    render = tuple(vars(render_settings).items())
-    jobs = [EvalJob(str(policy_dir), condition, suite, t, i, s, image_size, render)
+    jobs = [EvalJob(str(policy_dir), condition, suite, t, i, s, image_size, render_settings)
             for s in seeds for t in tasks for i in range(episodes_per_task)]
     return run_jobs(run_eval_job, jobs, workers, desc=f"evaluate {suite} {condition.name}", progress=progress,
                     executor=executor, ray_address=ray_address)

@@ -11,7 +11,7 @@ from edpa.models.modeling_openvla import OpenVLAPolicy
 from edpa.models.modeling_openvla_oft import OpenVLAOFTPolicy
 from edpa.models.modeling_pi0 import Pi0Policy
 from edpa.models.normalization import ActionStats
-from edpa.models.registry import FAMILIES, load_policy, make_config, make_model, model_class
+from edpa.models.registry import FAMILIES, load_policy, make_config, make_model, model_class, save_untrained
 from edpa.models.tokenizer import default_tokenizer, fit_tokenizer
 from edpa.models.training import train_policy
 

@@ -59,3 +59,18 @@ def make_model(
 def load_policy(directory: str | Path, device: str | torch.device = "cpu") -> VLAPolicy:
     """Load a policy saved with `VLAPolicy.save`, whatever its family."""
     return VLAPolicy.load(directory, device)
+
+
+def save_untrained(family: str, directory: str | Path, seed: int = 0) -> Path:
+    """A freshly initialised policy with arbitrary action statistics, saved: what throughput benchmarks and
+    engine tests roll out (an untrained policy runs every episode to the step limit, as an attacked one)."""
+    import numpy as np
+
+    from edpa.models.normalization import ActionStats
+
+    policy = make_model(family)
+    rng = np.random.default_rng(seed)
+    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (256, 7))),
+                            ActionStats.from_array(rng.normal(size=(256, 8)), raw_dims=()))
+    policy.save(directory)
+    return Path(directory)

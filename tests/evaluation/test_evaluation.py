@@ -1,4 +1,3 @@
-import numpy as np
 import pytest
 import torch
 
@@ -52,13 +51,9 @@ def test_patch_location_is_drawn_per_episode_and_fixed_within_it():
 @pytest.mark.slow
 def test_evaluation_is_deterministic(tmp_path):
     from edpa.evaluation import evaluate
-    from edpa.models import ActionStats, make_model
+    from edpa.models import save_untrained
 
-    policy = make_model("openvla_oft")
-    rng = np.random.default_rng(0)
-    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (64, 7))),
-                            ActionStats.from_array(rng.normal(size=(64, 8)), raw_dims=()))
-    policy.save(tmp_path / "policy")
+    save_untrained("openvla_oft", tmp_path / "policy")
     runs = [evaluate(str(tmp_path / "policy"), "spatial", [0], 1, [0], workers=1, progress=False) for _ in range(2)]
     a, b = (r[0] for r in runs)
     assert a.to_dict() | {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0} == \
@@ -69,13 +64,9 @@ def test_evaluation_is_deterministic(tmp_path):
 @pytest.mark.slow
 def test_ray_executor_gives_the_same_episodes_as_local(tmp_path):
     from edpa.evaluation import evaluate
-    from edpa.models import ActionStats, make_model
+    from edpa.models import save_untrained
 
-    policy = make_model("pi0")
-    rng = np.random.default_rng(1)
-    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (64, 7))),
-                            ActionStats.from_array(rng.normal(size=(64, 8)), raw_dims=()))
-    policy.save(tmp_path / "policy")
+    save_untrained("pi0", tmp_path / "policy", seed=1)
     untimed = {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
     local = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False)
     on_ray = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False, executor="ray")
