@@ -58,8 +58,9 @@ def run_expert(env: LiberoEnv, *, rng: np.random.Generator, noise_scale: float =
                 )
             return ExpertEpisode(True, step, "success", episode)
         if expert.gave_up:
-            return ExpertEpisode(False, step, f"gave up: {getattr(expert, 'failure_reason', '')}")
-    return ExpertEpisode(False, env.max_steps, "step limit")
+            return ExpertEpisode(False, step, f"gave up: {expert.failure_reason}")
+    pending = expert.current_subgoal.bddl if expert.current_subgoal is not None else "all placed, goal not held"
+    return ExpertEpisode(False, env.max_steps, f"step limit (subgoal {pending})")
 
 
 # ---------------------------------------------------------------------------------------------------

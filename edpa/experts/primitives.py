@@ -10,7 +10,6 @@ import logging
 
 import numpy as np
 
-from edpa.experts.goals import ExpertGaveUp
 from edpa.experts.grasping import (
     FINGERTIP_BELOW_EEF,
     GraspPlan,
@@ -19,7 +18,7 @@ from edpa.experts.grasping import (
     sample_geom_points,
     object_geom_ids,
 )
-from edpa.experts.motion import GRIPPER_CLOSE, GRIPPER_OPEN
+from edpa.experts.motion import GRIPPER_OPEN
 from edpa.experts.skills import SkillContext
 
 logger = logging.getLogger(__name__)
@@ -29,19 +28,13 @@ CARRY_MARGIN = 0.04  # clearance under a carried object
 
 
 def robot_base_xy(ctx: SkillContext) -> np.ndarray:
-    scene = ctx.scene
-    root = scene.env.robots[0].robot_model.root_body
-    return np.array(scene.data.body_xpos[scene.model.body_name2id(root)][:2])
+    return ctx.robot_base_pos()[:2]
 
 
 def table_height(ctx: SkillContext) -> float:
-    """Height of the surface the robot works on (table top or floor), from the robot's base."""
-    scene = ctx.scene
-    root = scene.env.robots[0].robot_model.root_body
-    base_z = float(scene.data.body_xpos[scene.model.body_name2id(root)][2])
-    # LIBERO mounts the Panda base ~0.0-0.1 m below the working surface; objects rest on it.
-    tops = [scene.object_extent(n).lower[2] for n in scene.env.objects_dict]
-    return float(min(tops)) if tops else base_z
+    """Height of the working surface (table top or floor): the lowest resting object's bottom."""
+    bottoms = [ctx.scene.object_extent(n).lower[2] for n in ctx.scene.env.objects_dict]
+    return float(min(bottoms)) if bottoms else float(ctx.robot_base_pos()[2])
 
 
 def _points_near_segment(points: np.ndarray, start_xy, end_xy, radius: float) -> np.ndarray:
@@ -66,11 +59,11 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     """Top-down grasp of ``obj`` and a short lift; returns True when it is held."""
     scene = ctx.scene
     plans = plan_grasps(scene, obj, ctx.eef_yaw(), robot_base_xy(ctx), support_z=support_z)
-    plan: GraspPlan = plans[min(attempt, len(plans) - 1)] if attempt < 2 else plans[0]
+    # The first retry tries the runner-up (the best one just failed); later ones the best again.
+    plan: GraspPlan = plans[1] if attempt == 1 and len(plans) > 1 else plans[0]
     logger.debug("step %d pick %s attempt %d: %s grasp at %s yaw %.2f (collisions %d, clearance %.3f)",
                  ctx.steps, obj, attempt, plan.kind, np.round(plan.position, 3), plan.yaw, plan.collisions, plan.clearance)
     grasp = ctx.jitter(plan.position, 0.05)
-    grasp[2] = max(grasp[2], plan.position[2] - 0.002)  # never jitter into the support
 
     # Hover so the open fingertips clear everything around the grasp, then go straight down.
     local_top = clear_height(ctx, grasp[:2], grasp[:2], exclude=(), radius=0.07)
@@ -83,13 +76,13 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     replanned = plan_grasps(scene, obj, ctx.eef_yaw(), robot_base_xy(ctx), support_z=support_z)
     same_kind = [p for p in replanned if p.kind == plan.kind and abs(np.cos(p.yaw - plan.yaw)) > 0.9]
     plan = same_kind[0] if same_kind and same_kind[0].collisions <= replanned[0].collisions else replanned[0]
-    grasp = plan.position + ctx.jitter(np.zeros(3), 0.05) * [1.0, 1.0, 0.0]
+    grasp = plan.position + ctx.jitter(np.zeros(3), 0.05) * [1.0, 1.0, 0.0]  # never jitter into the support
     logger.debug("step %d re-planned: %s grasp at %s yaw %.2f (collisions %d, clearance %.3f)",
                  ctx.steps, plan.kind, np.round(plan.position, 3), plan.yaw, plan.collisions, plan.clearance)
     hover_xy = np.array([grasp[0], grasp[1], ctx.eef_pos()[2]])
     yield from ctx.move(hover_xy, yaw=plan.yaw, pos_tol=0.008, yaw_tol=0.08, max_steps=30)
     yield from ctx.move(grasp, yaw=plan.yaw, pos_tol=0.004, yaw_tol=0.06, max_steps=45, speed=0.6)
-    yield from ctx.close_gripper(steps=8)
+    yield from ctx.close_gripper()
     start_z = scene.body_pos(obj)[2]
     lift = ctx.eef_pos() + np.array([0.0, 0.0, 0.07])
     yield from ctx.move(lift, pos_tol=0.015, max_steps=20, speed=0.7)
@@ -139,9 +132,13 @@ def carry_and_release(
     body_offset = scene.body_pos(obj) - ctx.eef_pos()
     goal_eef_xy = target_xy - body_offset[:2]
     yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], carry_z], pos_tol=0.006, max_steps=30, speed=0.6)
-    hanging = ctx.eef_pos()[2] - sample_geom_points(scene, own_ids)[:, 2].min()
-    release_z = release_bottom_z + hanging
-    yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], release_z], pos_tol=0.006, max_steps=50, speed=0.5)
+    # Lower in two stages, re-aiming each time: a rim-held bowl swings and lags behind the hand.
+    for stage_height in (0.03, 0.0):
+        body_offset = scene.body_pos(obj) - ctx.eef_pos()
+        goal_eef_xy = target_xy - body_offset[:2]
+        hanging = ctx.eef_pos()[2] - sample_geom_points(scene, own_ids)[:, 2].min()
+        release_z = release_bottom_z + hanging + stage_height
+        yield from ctx.move([goal_eef_xy[0], goal_eef_xy[1], release_z], pos_tol=0.005, max_steps=40, speed=0.5)
     logger.debug("step %d release %s at %s (target xy %s)", ctx.steps, obj, np.round(scene.body_pos(obj), 3), np.round(target_xy, 3))
     yield from ctx.open_gripper(steps=6)
     retreat = ctx.eef_pos() + np.array([0.0, 0.0, 0.08])

@@ -1,7 +1,7 @@
 """Privileged read-only queries on a LIBERO simulator: poses, real extents, joints, grasps.
 
 Everything here reads ``env.env.sim`` directly (the expert is a demonstrator, not a policy). Object
-extents come from the collision meshes, because the registry sizes are generic defaults (a black
+extents come from the collision geoms (boxes in LIBERO's models), because the registry sizes are generic defaults (a black
 bowl's registry radius is 0.025 m, its real rim ~0.047 m).
 """
 
@@ -11,7 +11,6 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
-import robosuite.utils.transform_utils as transform_utils
 
 _MJ_GEOM_PLANE = int(mujoco.mjtGeom.mjGEOM_PLANE)
 _MJ_GEOM_SPHERE = int(mujoco.mjtGeom.mjGEOM_SPHERE)
@@ -204,13 +203,3 @@ class Scene:
 
     def all_goals_hold(self) -> bool:
         return bool(self.env._check_success())
-
-
-def eef_yaw(eef_mat: np.ndarray) -> float:
-    """Yaw of the gripper's finger axis (its local y) projected on the table plane."""
-    finger_axis = eef_mat[:, 1]
-    return float(np.arctan2(finger_axis[1], finger_axis[0]))
-
-
-def quat_xyzw_to_mat(quat_xyzw: np.ndarray) -> np.ndarray:
-    return transform_utils.quat2mat(np.asarray(quat_xyzw, dtype=float))

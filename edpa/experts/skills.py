@@ -24,6 +24,17 @@ from edpa.experts.scene import Scene
 
 Skill = Generator[np.ndarray, dict, "object"]
 
+TILT_START_REACH = 0.72  # m from the robot base (horizontal) where tilting starts
+TILT_PER_METRE = 3.0  # rad of tilt per metre beyond that
+MAX_TILT = 0.45  # rad
+
+
+def rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
+    """Rodrigues: rotation matrix about a (not necessarily unit) axis."""
+    axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    skew = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * skew + (1 - np.cos(angle)) * skew @ skew
+
 
 class SkillContext:
     """State shared by the skills of one episode: the scene, the servo, the gripper, the noise."""
@@ -39,9 +50,32 @@ class SkillContext:
         self.servo = PoseServo()
         self.gripper = GRIPPER_OPEN
         self.steps = 0
+        self._base_pos: np.ndarray | None = None
         # Slowly varying per-episode bias on translation actions: demos differ in style, not only
         # in white noise (which the arm low-pass filters away).
         self._action_bias = self.rng.normal(0.0, noise_scale * 0.5, size=3)
+
+    # ---- reach -----------------------------------------------------------------------------------
+    def robot_base_pos(self) -> np.ndarray:
+        if self._base_pos is None:
+            root = self.scene.env.robots[0].robot_model.root_body
+            self._base_pos = np.array(self.scene.data.body_xpos[self.scene.model.body_name2id(root)])
+        return self._base_pos
+
+    def reach_tilt(self, target_pos: np.ndarray) -> np.ndarray | None:
+        """Tilt the fingertips away from the robot near the edge of the workspace.
+
+        A vertical Panda gripper stops ~0.8 m out (the arm then fights its orientation and never
+        gets there); pitching the tip outward by up to ~25 deg buys the last centimetres.
+        """
+        radial = np.asarray(target_pos[:2]) - self.robot_base_pos()[:2]
+        reach = float(np.linalg.norm(radial))
+        angle = float(np.clip((reach - TILT_START_REACH) * TILT_PER_METRE, 0.0, MAX_TILT))
+        if angle <= 0.0:
+            return None
+        outward = np.append(radial / reach, 0.0)
+        axis = np.cross([0.0, 0.0, -1.0], outward)
+        return rotation_about(axis, angle)
 
     # ---- noise ---------------------------------------------------------------------------------
     def jitter(self, point: np.ndarray, scale_m: float = 0.06) -> np.ndarray:
@@ -97,7 +131,7 @@ class SkillContext:
         target_pos = np.asarray(target_pos, dtype=float)
         if orientation is None:
             target_yaw = self.eef_yaw() if yaw is None else self.yaw_toward(yaw)
-            orientation = down_orientation(target_yaw)
+            orientation = down_orientation(target_yaw, tilt=self.reach_tilt(target_pos))
         recent: list[np.ndarray] = []  # (x, y, z, angle error) per step
         for _ in range(max_steps):
             pos, mat = self.scene.eef_pos(), self.scene.eef_mat()
@@ -123,8 +157,20 @@ class SkillContext:
             action = self.servo.action(self.scene.eef_pos(), self.scene.eef_mat(), hold_pos, hold_mat, command)
             yield from self.step(action)
 
-    def close_gripper(self, steps: int = 8):
-        yield from self.set_gripper(GRIPPER_CLOSE, steps)
+    def close_gripper(self, min_steps: int = 6, max_steps: int = 18):
+        """Close and hold the pose until the fingers stop moving (on the object or fully shut).
+
+        The fingers need ~10 steps to close; lifting earlier lets the object slip out.
+        """
+        self.gripper = GRIPPER_CLOSE
+        hold_pos, hold_mat = self.scene.eef_pos(), self.scene.eef_mat()
+        openings = [self.scene.gripper_opening()]
+        for step in range(max_steps):
+            action = self.servo.action(self.scene.eef_pos(), self.scene.eef_mat(), hold_pos, hold_mat, GRIPPER_CLOSE)
+            yield from self.step(action)
+            openings.append(self.scene.gripper_opening())
+            if step + 1 >= min_steps and abs(openings[-1] - openings[-3]) < 0.0008:
+                return
 
     def open_gripper(self, steps: int = 6):
         yield from self.set_gripper(GRIPPER_OPEN, steps)
