@@ -23,6 +23,7 @@ from edpa.experts.scene import Scene
 from edpa.experts.skills import SkillContext
 
 SETTLE_STEPS = 10  # after a primitive, how long to wait for the predicate to become true
+MAX_SETTLE_WAIT = 40  # steps to wait at the start for falling objects to land
 
 
 class ScriptedExpert:
@@ -75,7 +76,20 @@ class ScriptedExpert:
     def _hold_action(self) -> np.ndarray:
         return np.array([0, 0, 0, 0, 0, 0, self.ctx.gripper], dtype=np.float64)
 
+    def _wait_until_still(self):
+        """Idle while objects still fall: some init states (libero_10 task 1) drop boxes from ~0.4 m,
+        still in the air after the warm-up; planning around them there misses the real scene."""
+        names = list(self.scene.env.objects_dict)
+        before = np.array([self.scene.body_pos(n) for n in names])
+        for _ in range(MAX_SETTLE_WAIT):
+            yield from self.ctx.idle(1)
+            now = np.array([self.scene.body_pos(n) for n in names])
+            if np.abs(now - before).max() < 0.001:
+                return
+            before = now
+
     def _run(self):
+        yield from self._wait_until_still()
         for subgoal in self.subgoals:
             self.current_subgoal = subgoal
             yield from self._achieve(subgoal)

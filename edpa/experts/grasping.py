@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from edpa.experts.goals import ExpertGaveUp
 from edpa.experts.scene import Scene
 
 # Panda gripper, relative to the eef site (the pads' centre), finger axis = local x.
@@ -194,6 +195,21 @@ def plan_grasps(
             consider(grasp_world, yaw, "rim", preference)
 
     if not candidates:
-        raise ValueError(f"no grasp candidate for {name!r}")
+        # Nothing fits the whole object (a moka pot: body wider than the open gripper, no rim):
+        # pinch one narrow part of it instead, such as a handle, if the fingers clear the rest.
+        for gid in object_geom_ids(scene, name):
+            part = scene.geom_points([gid])
+            if part[:, 2].max() - part[:, 2].min() < 0.02:
+                continue
+            yaw, width, centre = _min_width_direction(part[:, :2])
+            if width > MAX_ACROSS_WIDTH:
+                continue
+            pad_z = max(part[:, 2].max() - 0.015, part[:, 2].min() + 0.011)
+            turn = abs(((yaw - current_yaw) + np.pi / 2) % np.pi - np.pi / 2)
+            consider([centre[0], centre[1], pad_z], yaw, "part", 0.5 + 0.05 * turn)
+        candidates = [c for c in candidates if c[1].collisions == 0]
+    if not candidates:
+        # An ExpertGaveUp, so the episode ends with a reason instead of crashing a batch.
+        raise ExpertGaveUp(f"no grasp candidate for {name!r} (too wide for an across grasp, too flat for a rim pinch)")
     candidates.sort(key=lambda item: item[0])
     return [plan for _, plan in candidates]
