@@ -76,7 +76,9 @@ def _run_on_ray(fn, jobs, workers, address, results, bar) -> None:
 
     started_here = not ray.is_initialized()
     if started_here:
-        kwargs = {"address": address} if address else {"num_cpus": workers}
+        # A local Ray would run its workers at niceness 15 (Ray's default): beside any other load on the
+        # machine they starve (measured: 3% CPU each, minutes per episode). Rollouts are the job here.
+        kwargs = {"address": address} if address else {"num_cpus": workers, "_system_config": {"worker_niceness": 0}}
         ray.init(**kwargs, include_dashboard=False, log_to_driver=False, configure_logging=False,
                  runtime_env={"env_vars": WORKER_ENV})
     try:

@@ -6,7 +6,7 @@ from edpa.executors import run_jobs
 
 
 def square_and_pid(x):
-    return x * x, os.getpid(), os.environ.get("LP_NUM_THREADS")
+    return x * x, os.getpid(), os.environ.get("LP_NUM_THREADS"), os.nice(0)
 
 
 def test_local_workers_return_results_in_job_order():
@@ -34,3 +34,4 @@ def test_ray_gives_the_same_results_as_local():
     on_ray = run_jobs(square_and_pid, jobs, workers=2, progress=False, executor="ray")
     assert [r[0] for r in on_ray] == [r[0] for r in local]
     assert all(r[2] == "1" for r in on_ray)
+    assert all(r[3] == os.nice(0) for r in on_ray)  # not deprioritised below the caller (Ray's default is 15)
