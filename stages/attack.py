@@ -19,6 +19,7 @@ import typer
 from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv
 from edpa.attacks.edpa import EDPA
 from edpa.attacks.patch import save_patches
+from edpa.attacks.pool import FramePool
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
 from edpa.io import write_json
@@ -62,7 +63,9 @@ def main(family: str, suite: str, name: str = typer.Option(...), victim: str = "
                   iterations=a.iterations, inner_steps=a.inner_steps, batch_size=a.batch_size,
                   area_fraction=a.area_fraction, seed=a.seed, device=device)
     started = time.perf_counter()
-    result = attack.generate(frames.sampler(a.batch_size), cameras=policy.cameras)
+    # A pool lets EDPA encode each clean frame once (E_v(v) does not depend on the patch).
+    pool = FramePool.from_demo_dataset(frames)
+    result = attack.generate(pool, cameras=policy.cameras, clean_cache="lazy")
     wall = time.perf_counter() - started
     metadata = {**result.metadata, "family": family, "suite": suite, "victim": victim, "defended": str(defended)}
     save_patches(patches / f"{name}.safetensors", result.patches, metadata)

@@ -2,6 +2,7 @@
 
 - :mod:`edpa.attacks.patch`: patch size, random placement, eq. 1 application, safetensors patch files.
 - :mod:`edpa.attacks.edpa`: EDPA (needs only ``embed_images`` and ``embed_text``).
+- :mod:`edpa.attacks.pool`: an indexable frame pool and the clean/text embedding caches EDPA uses with it.
 - :mod:`edpa.attacks.random_patch`: clipped N(0, 1) noise patch.
 - :mod:`edpa.attacks.uada`, :mod:`edpa.attacks.upa`: Wang et al.'s white-box baselines (full victim).
 """
@@ -19,6 +20,7 @@ from edpa.attacks.patch import (
     random_top_left,
     save_patches,
 )
+from edpa.attacks.pool import FramePool
 from edpa.attacks.random_patch import RandomPatch
 from edpa.attacks.uada import UADA, uada_loss
 from edpa.attacks.upa import UPA, upa_loss
@@ -47,6 +49,7 @@ __all__ = [
     "DEFAULT_AREA_FRACTION",
     "EDPA",
     "EDPAObjective",
+    "FramePool",
     "PatchError",
     "PatchFileError",
     "RandomPatch",

@@ -15,10 +15,12 @@ the authors' code does it), by sign-gradient ascent δ ← clip(δ + η · sign(
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 
 import torch
+import torch.nn as nn
 import torch.nn.functional as F
 from tqdm.auto import tqdm
 
@@ -33,6 +35,7 @@ from edpa.attacks.base import (
     requirements_metadata,
 )
 from edpa.attacks.patch import DEFAULT_AREA_FRACTION, apply_patch, patch_side, random_top_left
+from edpa.attacks.pool import DEFAULT_CACHE_BYTES, CleanEmbeddingCache, FramePool, TextEmbeddingCache
 
 __all__ = [
     "patch_contrastive_loss",
@@ -42,7 +45,11 @@ __all__ = [
     "EMANormalizer",
     "sign_ascent_step",
     "EDPAObjective",
+    "CONV_BACKWARDS",
+    "frozen_parameters",
+    "input_gradient",
     "edpa_inner_steps",
+    "CLEAN_CACHE_MODES",
     "EDPA",
 ]
 
@@ -102,6 +109,23 @@ def _alignment(clean: torch.Tensor, adv: torch.Tensor, text: torch.Tensor, text_
     change = (_cosine_matrix(clean.float(), text) - _cosine_matrix(adv.float(), text)).abs() * mask
     per_sample = change.sum(dim=(1, 2)) / (clean.shape[1] * mask.sum(dim=(1, 2)))
     return per_sample.mean()
+
+
+def _both_losses(clean: torch.Tensor, adv: torch.Tensor, text: torch.Tensor, text_mask: torch.Tensor,
+                 tau: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """``(L_patch, L_align)``, the same expressions as :func:`_patch_contrastive` and :func:`_alignment`
+    (identical forward values), with each embedding normalised once instead of in every cosine matrix:
+    the objective's forward+backward is ~5 % of an EDPA step at the default victims."""
+    clean_n = F.normalize(clean.float(), dim=-1, eps=_COS_EPS)
+    adv_n = F.normalize(adv.float(), dim=-1, eps=_COS_EPS)
+    text = text.float()
+    text_t = F.normalize(text, dim=-1, eps=_COS_EPS).transpose(1, 2)
+    logits = clean_n @ adv_n.transpose(1, 2) / tau
+    l_patch = -logits.log_softmax(dim=-1).diagonal(dim1=1, dim2=2).mean()
+    mask = text_mask.to(text.dtype).unsqueeze(1)  # [B, 1, M]
+    change = (clean_n @ text_t - adv_n @ text_t).abs() * mask
+    per_sample = change.sum(dim=(1, 2)) / (clean.shape[1] * mask.sum(dim=(1, 2)))
+    return l_patch, per_sample.mean()
 
 
 def patch_contrastive_loss(clean: torch.Tensor, adv: torch.Tensor, tau: float = 0.07) -> torch.Tensor:
@@ -231,8 +255,7 @@ class EDPAObjective:
                  text_mask: torch.Tensor) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
         """Return ``(J, terms)``; ``terms`` holds detached scalars patch_loss, align_loss, ema_patch,
         ema_align, objective. Inputs are assumed checked (see the public loss functions)."""
-        l_patch = _patch_contrastive(clean, adv, self.tau)
-        l_align = _alignment(clean, adv, text, text_mask)
+        l_patch, l_align = _both_losses(clean, adv, text, text_mask, self.tau)
         self.patch_ema.update(l_patch)
         self.align_ema.update(l_align)
         # eq. 4 with EMA normalisation: α1 then governs the relative weight regardless of loss scales.
@@ -248,6 +271,53 @@ class EDPAObjective:
         return objective, terms
 
 
+# How the input gradient of convolutions is computed on CPU. "native": ATen's own kernel; "onednn": oneDNN's
+# (torch's CPU default). For the ViTs' patchify convolution (kernel = stride = 16, batch 16) oneDNN's
+# input-gradient kernel took ~40 ms vs ~5-10 ms on this project's CPUs (AVX2 EPYC, 1 thread): EDPA
+# iterations run ~15 % faster with "native" (benchmarks/attack_throughput.py --ablate).
+CONV_BACKWARDS = ("native", "onednn")
+
+
+@contextlib.contextmanager
+def frozen_parameters(parameters: Iterable[torch.Tensor]) -> Iterator[None]:
+    """Within the block, ``parameters`` do not require grad; each one's own flag is restored on exit
+    (also on error), so a defense that trains them gets them back as they were."""
+    parameters = list(parameters)
+    flags = [p.requires_grad for p in parameters]
+    try:
+        for p in parameters:
+            p.requires_grad_(False)
+        yield
+    finally:
+        for p, flag in zip(parameters, flags):
+            p.requires_grad_(flag)
+
+
+@contextlib.contextmanager
+def _conv_backward_backend(device: torch.device, backend: str) -> Iterator[None]:
+    if backend == "onednn" or device.type != "cpu":
+        yield
+        return
+    # The backend is picked again when convolution_backward runs, so the forward keeps oneDNN's (faster)
+    # kernel. torch.backends.mkldnn.flags() would also reset the deterministic/TF32 flags: set only this one.
+    previous = torch._C._get_mkldnn_enabled()
+    torch._C._set_mkldnn_enabled(False)
+    try:
+        yield
+    finally:
+        torch._C._set_mkldnn_enabled(previous)
+
+
+def input_gradient(value: torch.Tensor, delta: torch.Tensor, conv_backward: str = "native") -> torch.Tensor:
+    """``∇_δ value`` alone (autograd runs only the nodes on the path to δ: no parameter gradients, whether or
+    not the parameters require grad), with convolution input gradients from ``conv_backward``'s kernel."""
+    if conv_backward not in CONV_BACKWARDS:
+        raise ValueError(f"conv_backward must be one of {CONV_BACKWARDS}, got {conv_backward!r}")
+    with _conv_backward_backend(delta.device, conv_backward):
+        (grad,) = torch.autograd.grad(value, delta)
+    return grad
+
+
 def edpa_inner_steps(
     patch: torch.Tensor,
     images: torch.Tensor,
@@ -259,12 +329,14 @@ def edpa_inner_steps(
     step_size: float,
     steps: int,
     generator: torch.Generator,
+    conv_backward: str = "native",
 ) -> tuple[torch.Tensor, list[dict[str, torch.Tensor]]]:
     """K sign-ascent steps on one minibatch (the inner loop of EDPA and of Algorithm 1).
 
     ``clean_embeddings`` (E_v(v)) and ``text``/``text_mask`` (E_t(t)) do not depend on δ: the caller
-    computes them once per minibatch. Each step draws a fresh random placement per image, embeds
-    ``v ⊕ δ``, and takes the gradient of J with respect to δ only (no parameter gradients are formed).
+    computes them once per minibatch (or caches them per frame). Each step draws a fresh random placement
+    per image, embeds the whole ``v ⊕ δ`` (every ViT token changes through attention, not only those under
+    the patch), and takes the gradient of J with respect to δ only (see :func:`input_gradient`).
 
     Returns:
         ``(patch, terms)`` with the updated patch (detached) and one terms dict per step.
@@ -277,10 +349,15 @@ def edpa_inner_steps(
         corners = random_top_left(batch, (height, width), patch_hw, generator, device=images.device)
         adv_embeddings = embed_images(apply_patch(images, delta, corners, check=False))
         value, terms = objective(clean_embeddings, adv_embeddings, text, text_mask)
-        (grad,) = torch.autograd.grad(value, delta)
+        grad = input_gradient(value, delta, conv_backward)
         patch = sign_ascent_step(delta, grad, step_size)
         records.append(terms)
     return patch, records
+
+
+# Clean-embedding caching of EDPA.generate (frame source a FramePool): off, lazily per frame, or the whole
+# pool encoded before the first iteration.
+CLEAN_CACHE_MODES = ("off", "lazy", "prefill")
 
 
 # ---------------------------------------------------------------------------------------------- attack
@@ -310,6 +387,13 @@ class EDPA:
         device (str): "cpu" or "cuda"; frames and embeddings are moved there. (Default: "cpu")
         ema_decay (float), ema_warmup (int): EMA normaliser. (Default: 0.9, 100)
         progress (bool): show a tqdm bar. (Default: True)
+        freeze_parameters (bool): while ``generate`` runs, the parameters of the ``nn.Module`` that
+            ``embed_images`` is a method of (if it is one) do not require grad; their flags are restored
+            afterwards. Only δ is differentiated either way (autograd.grad(J, δ) never forms weight
+            gradients), so this changes no FLOPs; the backward then keeps ~37 % less saved activation
+            memory (29 vs 47 MiB per step at the default openvla, batch 16). (Default: True)
+        conv_backward (str): kernel for convolution input gradients on CPU, "native" or "onednn" (see
+            :data:`CONV_BACKWARDS`). Same gradient up to float rounding. (Default: "native")
 
     Shape:
         - frames per camera: :math:`(B, 3, H, W)` in [0, 1], B = ``batch_size``.
@@ -349,6 +433,8 @@ class EDPA:
         ema_decay: float = 0.9,
         ema_warmup: int = 100,
         progress: bool = True,
+        freeze_parameters: bool = True,
+        conv_backward: str = "native",
     ):
         if not callable(embed_images) or not callable(embed_text):
             raise TypeError("embed_images and embed_text must be callables")
@@ -366,6 +452,10 @@ class EDPA:
         self.device = torch.device(device)
         self.ema_decay, self.ema_warmup = float(ema_decay), int(ema_warmup)
         self.progress = progress
+        if conv_backward not in CONV_BACKWARDS:
+            raise ValueError(f"conv_backward must be one of {CONV_BACKWARDS}, got {conv_backward!r}")
+        self.freeze_parameters, self.conv_backward = bool(freeze_parameters), conv_backward
+        self.cache_stats: dict | None = None  # hits/misses of the last generate's caches
 
     def metadata(self) -> dict[str, str]:
         """String metadata for the patch file and the requirements table."""
@@ -388,69 +478,126 @@ class EDPA:
     def new_objective(self) -> EDPAObjective:
         return EDPAObjective(self.alpha1, self.tau, self.ema_decay, self.ema_warmup)
 
+    def _encoder_parameters(self) -> list[torch.Tensor]:
+        owner = getattr(self.embed_images, "__self__", None)
+        return list(owner.parameters()) if self.freeze_parameters and isinstance(owner, nn.Module) else []
+
+    def _embed_text(self, instructions: list[str]) -> tuple[torch.Tensor, torch.Tensor]:
+        with torch.no_grad():
+            text, text_mask = self.embed_text(instructions)
+        if not (isinstance(text, torch.Tensor) and isinstance(text_mask, torch.Tensor)):
+            raise TypeError("embed_text must return (Tensor[B, M, d], BoolTensor[B, M])")
+        return text.to(self.device, torch.float32), text_mask.to(self.device, torch.bool)
+
     def generate(
         self,
-        sample_batch: Callable[[torch.Generator], Mapping] | Iterable[Mapping],
+        sample_batch: FramePool | Callable[[torch.Generator], Mapping] | Iterable[Mapping],
         cameras: Sequence[str] = ("agentview",),
         callback: Callable[[int, dict[str, torch.Tensor]], None] | None = None,
         callback_every: int = 1000,
+        clean_cache: str = "off",
+        cache_bytes: int = DEFAULT_CACHE_BYTES,
     ) -> AttackResult:
         """Optimise one universal patch per camera.
 
         Arguments:
-            sample_batch: ``sample_batch(generator) -> dict`` or an iterator of batch dicts (see
-                :mod:`edpa.attacks.base`).
+            sample_batch: a :class:`~edpa.attacks.pool.FramePool` (batches of ``batch_size`` drawn by index,
+                the same frames as ``pool.sampler(batch_size)`` gives), ``sample_batch(generator) -> dict``
+                or an iterator of batch dicts (see :mod:`edpa.attacks.base`).
             cameras: camera names to attack, e.g. ``model.cameras``.
             callback: called as ``callback(iteration, {camera: patch})`` every ``callback_every``
                 iterations and after the last (e.g. to checkpoint long runs).
+            clean_cache (str): with a FramePool, "lazy" computes E_v(v) once per frame (on its first draw)
+                and E_t(t) once per distinct instruction, and reuses them in every later minibatch;
+                "prefill" encodes the pool (up to ``cache_bytes``) before the first iteration; "off"
+                (default) encodes each minibatch's clean frames once, as without a pool. The result is
+                the same up to float rounding (a frame's embedding computed in another batch).
+            cache_bytes (int): bound on the cached clean embeddings, split evenly between cameras (see
+                :mod:`edpa.attacks.pool`: 32 KiB per frame and camera at 128 px, N = 64, d = 128).
+                (Default: 1 GiB)
 
         Returns:
             :class:`AttackResult` with CPU float32 patches, the per-step history (camera, iteration,
             inner_step, step, patch_loss, align_loss, ema_patch, ema_align, objective) and metadata.
+            ``self.cache_stats`` then holds the caches' hits and misses (None when caching is off).
         """
         cameras = tuple(cameras)
         if not cameras or len(set(cameras)) != len(cameras):
             raise ValueError(f"cameras must be distinct names, got {cameras!r}")
+        if clean_cache not in CLEAN_CACHE_MODES:
+            raise ValueError(f"clean_cache must be one of {CLEAN_CACHE_MODES}, got {clean_cache!r}")
+        self.cache_stats = None
+        pool = sample_batch if isinstance(sample_batch, FramePool) else None
+        if clean_cache != "off" and pool is None:
+            raise TypeError(f"clean_cache={clean_cache!r} needs a FramePool as the frame source (cached "
+                            f"embeddings are keyed by pool index), got {type(sample_batch).__name__}")
         attack_rng = torch.Generator().manual_seed(derive_seed(self.seed, "edpa/placement"))
-        source = BatchSource(sample_batch, torch.Generator().manual_seed(derive_seed(self.seed, "edpa/frames")))
+        frame_rng = torch.Generator().manual_seed(derive_seed(self.seed, "edpa/frames"))
+        source = None if pool is not None else BatchSource(sample_batch, frame_rng)
+        if pool is not None:
+            for camera in cameras:
+                if camera not in pool.images:
+                    raise KeyError(f"frame pool has no images for camera {camera!r} "
+                                   f"(cameras: {list(pool.images)})")
+        cache = text_cache = None
+        if clean_cache != "off":
+            cache = CleanEmbeddingCache(len(pool), cache_bytes, cameras=len(cameras))
+            text_cache = TextEmbeddingCache(self.embed_text, pool.unique_instructions, self.device)
         patches: dict[str, torch.Tensor] = {}
         objectives = {camera: self.new_objective() for camera in cameras}
         log = HistoryLog()
 
-        bar = tqdm(range(1, self.iterations + 1), desc="EDPA", disable=not self.progress, leave=False)
-        for iteration in bar:
-            batch = source.next()
-            frames = {camera: batch_frames(batch, camera, self.batch_size, self.device) for camera in cameras}
-            instructions = instructions_of(batch, self.batch_size)
-            with torch.no_grad():
-                text, text_mask = self.embed_text(instructions)
-            if not (isinstance(text, torch.Tensor) and isinstance(text_mask, torch.Tensor)):
-                raise TypeError("embed_text must return (Tensor[B, M, d], BoolTensor[B, M])")
-            # E_t(t) does not depend on δ: once per minibatch, shared by every camera and inner step.
-            text, text_mask = text.to(self.device, torch.float32), text_mask.to(self.device, torch.bool)
-            for camera in cameras:
-                images = frames[camera]
-                if camera not in patches:
-                    side = patch_side(images.shape[2], images.shape[3], self.area_fraction)
-                    # δ ~ U(0, 1), drawn on the CPU generator so the init is device independent.
-                    patches[camera] = torch.rand(3, side, side, generator=attack_rng).to(self.device)
-                with torch.no_grad():  # E_v(v) does not depend on δ: once per minibatch, reused K times
-                    clean = self.embed_images(images)
-                check_text_embeddings(clean, text, text_mask)
-                patches[camera], records = edpa_inner_steps(
-                    patches[camera], images, clean.float(), text, text_mask, self.embed_images,
-                    objectives[camera], self.step_size, self.inner_steps, attack_rng,
-                )
-                for inner, terms in enumerate(records):
-                    step = (iteration - 1) * self.inner_steps + inner + 1
-                    log.add({"camera": camera, "iteration": iteration, "inner_step": inner, "step": step}, terms)
-            if self.progress and (iteration % 100 == 0 or iteration == self.iterations):
-                last = log.last()
-                bar.set_postfix(J=f"{last['objective']:.3f}", L_patch=f"{last['patch_loss']:.3f}")
-            if callback is not None and (iteration % callback_every == 0 or iteration == self.iterations):
-                callback(iteration, {c: p.detach().cpu().float() for c, p in patches.items()})
+        def encode(camera: str):
+            return lambda index: self.embed_images(pool.frames(camera, index, self.device))
 
+        # Only δ needs a gradient: the encoder's parameters are frozen for the run (flags restored after).
+        with frozen_parameters(self._encoder_parameters()):
+            if clean_cache == "prefill":
+                for camera in cameras:
+                    cache.prefill(camera, encode(camera), self.batch_size)
+            bar = tqdm(range(1, self.iterations + 1), desc="EDPA", disable=not self.progress, leave=False)
+            for iteration in bar:
+                if pool is not None:
+                    # Pool frames were validated once, when the pool was built.
+                    index = pool.sample_indices(frame_rng, self.batch_size)
+                    frames = {camera: pool.frames(camera, index, self.device) for camera in cameras}
+                    if text_cache is not None:
+                        text, text_mask = text_cache.lookup(pool.instruction_ids[index])
+                    else:
+                        text, text_mask = self._embed_text(pool.instructions(index))
+                else:
+                    batch = source.next()
+                    frames = {camera: batch_frames(batch, camera, self.batch_size, self.device)
+                              for camera in cameras}
+                    # E_t(t) does not depend on δ: once per minibatch, shared by every camera and inner step.
+                    text, text_mask = self._embed_text(instructions_of(batch, self.batch_size))
+                for camera in cameras:
+                    images = frames[camera]
+                    if camera not in patches:
+                        side = patch_side(images.shape[2], images.shape[3], self.area_fraction)
+                        # δ ~ U(0, 1), drawn on the CPU generator so the init is device independent.
+                        patches[camera] = torch.rand(3, side, side, generator=attack_rng).to(self.device)
+                    if cache is not None:  # E_v(v) does not depend on δ: once per pool frame
+                        clean = cache.lookup(camera, index, encode(camera))
+                    else:
+                        with torch.no_grad():  # once per minibatch, reused K times
+                            clean = self.embed_images(images)
+                    check_text_embeddings(clean, text, text_mask)
+                    patches[camera], records = edpa_inner_steps(
+                        patches[camera], images, clean.float(), text, text_mask, self.embed_images,
+                        objectives[camera], self.step_size, self.inner_steps, attack_rng, self.conv_backward,
+                    )
+                    for inner, terms in enumerate(records):
+                        step = (iteration - 1) * self.inner_steps + inner + 1
+                        log.add({"camera": camera, "iteration": iteration, "inner_step": inner, "step": step},
+                                terms)
+                if self.progress and (iteration % 100 == 0 or iteration == self.iterations):
+                    last = log.last()
+                    bar.set_postfix(J=f"{last['objective']:.3f}", L_patch=f"{last['patch_loss']:.3f}")
+                if callback is not None and (iteration % callback_every == 0 or iteration == self.iterations):
+                    callback(iteration, {c: p.detach().cpu().float() for c, p in patches.items()})
+
+        self.cache_stats = None if cache is None else cache.stats() | {"text_calls": text_cache.calls}
         history = log.rows()
         metadata = self.metadata() | {"cameras": ",".join(cameras)}
         return AttackResult({c: p.detach().cpu().float() for c, p in patches.items()}, history, metadata)
-

@@ -31,7 +31,7 @@ import torch.nn.functional as F
 from tqdm.auto import tqdm
 
 from edpa.attacks.base import BatchSource, HistoryLog, batch_frames, derive_seed, instructions_of
-from edpa.attacks.edpa import EDPAObjective, check_text_embeddings, edpa_inner_steps
+from edpa.attacks.edpa import EDPAObjective, check_text_embeddings, edpa_inner_steps, frozen_parameters
 from edpa.attacks.patch import (
     DEFAULT_AREA_FRACTION,
     apply_patch,
@@ -294,9 +294,12 @@ class AdversarialFinetune:
                 # E_v(v) once, with the graph kept for eq. 5; detached it is EDPA's clean anchor.
                 current_clean = model.embed_images(images)
                 check_text_embeddings(current_clean, text, text_mask)
-                patches[camera], records = edpa_inner_steps(
-                    patches[camera], images, current_clean.detach().float(), text, text_mask, model.embed_images,
-                    objectives[camera], self.step_size, self.inner_steps, rng)
+                # The inner maximisation differentiates δ only: E_v's parameters are frozen for it and
+                # get their flags back before E_v(v ⊕ δ) is embedded for eq. 5.
+                with frozen_parameters(list(encoder.parameters()) + list(projector.parameters())):
+                    patches[camera], records = edpa_inner_steps(
+                        patches[camera], images, current_clean.detach().float(), text, text_mask,
+                        model.embed_images, objectives[camera], self.step_size, self.inner_steps, rng)
                 corners = random_top_left(images.shape[0], images.shape[2:], (side, side), rng, device=self.device)
                 current_adv = model.embed_images(apply_patch(images, patches[camera], corners, check=False))
                 loss, loss_terms = encoder_alignment_loss(current_clean, current_adv, original, self.alpha2)
