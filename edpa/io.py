@@ -36,3 +36,48 @@ def _remove(path: Path) -> None:
 def write_json(path: str | Path, data) -> None:
     with atomic_path(path) as tmp:
         tmp.write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
+
+
+def safetensors_problem(path: str | os.PathLike) -> str | None:
+    """None if the file starts like safetensors (u64 header length, then a JSON object), else why not.
+
+    Reads 9 bytes; never unpickles. Used for patch files and encoder files alike.
+    """
+    path = Path(path)
+    size = path.stat().st_size
+    with open(path, "rb") as handle:
+        head = handle.read(9)
+    if len(head) < 9:
+        return f"it is only {size} bytes long"
+    if head[:1] == b"\x80" or head[:2] == b"PK":
+        return "it looks like a pickle / torch.save file, which is never loaded (arbitrary code execution)"
+    header_len = int.from_bytes(head[:8], "little")
+    if header_len < 2 or header_len > size - 8 or head[8:9] != b"{":
+        return "its first bytes are not a safetensors header"
+    return None
+
+
+def read_safetensors(path: str | Path, error: type[Exception], what: str,
+                     items: str = "tensors") -> tuple[dict, dict[str, str]]:
+    """`(tensors, metadata)` of a safetensors file, refusing anything else (a pickle is never loaded).
+
+    `error` is raised, naming `what` (e.g. "patch file"), for a missing, non-safetensors, unreadable or empty file.
+    """
+    from safetensors import SafetensorError
+    from safetensors.torch import safe_open
+
+    path = Path(path)
+    if not path.is_file():
+        raise error(f"{what} {path} does not exist")
+    reason = safetensors_problem(path)
+    if reason is not None:
+        raise error(f"refusing to load {path}: not a safetensors {what} ({reason})")
+    try:
+        with safe_open(str(path), framework="pt", device="cpu") as handle:
+            metadata = dict(handle.metadata() or {})
+            tensors = {key: handle.get_tensor(key) for key in handle.keys()}
+    except (SafetensorError, OSError, ValueError, RuntimeError) as exc:
+        raise error(f"refusing to load {path}: unreadable safetensors file ({exc})") from None
+    if not tensors:
+        raise error(f"{what} {path} holds no {items}")
+    return tensors, metadata

@@ -28,6 +28,8 @@ from pathlib import Path
 
 import torch
 
+from edpa.io import read_safetensors, safetensors_problem  # noqa: F401  (safetensors_problem re-exported)
+
 __all__ = [
     "DEFAULT_AREA_FRACTION",
     "PatchError",
@@ -303,25 +305,6 @@ def save_patches(
     return written
 
 
-def safetensors_problem(path: str | os.PathLike) -> str | None:
-    """None if the file starts like safetensors (u64 header length, then a JSON object), else why not.
-
-    Reads 9 bytes; never unpickles. Shared with the encoder files of :mod:`edpa.defense`.
-    """
-    path = Path(path)
-    size = path.stat().st_size
-    with open(path, "rb") as handle:
-        head = handle.read(9)
-    if len(head) < 9:
-        return f"it is only {size} bytes long"
-    if head[:1] == b"\x80" or head[:2] == b"PK":
-        return "it looks like a pickle / torch.save file, which is never loaded (arbitrary code execution)"
-    header_len = int.from_bytes(head[:8], "little")
-    if header_len < 2 or header_len > size - 8 or head[8:9] != b"{":
-        return "its first bytes are not a safetensors header"
-    return None
-
-
 def load_patches(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict[str, str]]:
     """Read a patch file written by :func:`save_patches`.
 
@@ -331,23 +314,8 @@ def load_patches(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict
     Returns:
         ``({camera: Tensor[3, h, w] float32}, metadata)``.
     """
-    from safetensors import SafetensorError
-    from safetensors.torch import safe_open
-
     path = Path(path)
-    if not path.is_file():
-        raise PatchFileError(f"patch file {path} does not exist")
-    reason = safetensors_problem(path)
-    if reason is not None:
-        raise PatchFileError(f"refusing to load {path}: not a safetensors patch file ({reason})")
-    try:
-        with safe_open(str(path), framework="pt", device="cpu") as handle:
-            metadata = dict(handle.metadata() or {})
-            patches = {key: handle.get_tensor(key) for key in handle.keys()}
-    except (SafetensorError, OSError, ValueError, RuntimeError) as error:
-        raise PatchFileError(f"refusing to load {path}: unreadable safetensors file ({error})") from None
-    if not patches:
-        raise PatchFileError(f"patch file {path} holds no patches")
+    patches, metadata = read_safetensors(path, PatchFileError, "patch file", items="patches")
     for camera, patch in patches.items():
         if patch.dim() != 3 or patch.shape[0] != 3:
             raise PatchFileError(

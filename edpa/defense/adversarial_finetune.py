@@ -362,21 +362,7 @@ def load_encoder(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict
 
     Returns ``(state_dict, metadata)``; load with ``model.vision_encoder.load_state_dict(state_dict)``.
     """
-    from safetensors import SafetensorError
-    from safetensors.torch import safe_open
+    from edpa.io import read_safetensors
 
-    path = Path(path)
-    if not path.is_file():
-        raise EncoderFileError(f"encoder file {path} does not exist")
-    reason = safetensors_problem(path)
-    if reason is not None:
-        raise EncoderFileError(f"refusing to load {path}: not a safetensors encoder file ({reason})")
-    try:
-        with safe_open(str(path), framework="pt", device="cpu") as handle:
-            metadata = dict(handle.metadata() or {})
-            state = {key: handle.get_tensor(key) for key in handle.keys()}
-    except (SafetensorError, OSError, ValueError, RuntimeError) as error:
-        raise EncoderFileError(f"refusing to load {path}: unreadable safetensors file ({error})") from None
-    if not state:
-        raise EncoderFileError(f"encoder file {path} holds no tensors")
+    state, metadata = read_safetensors(path, EncoderFileError, "encoder file")
     return state, metadata

@@ -9,8 +9,14 @@ from edpa.envs import LiberoEnv
 
 @pytest.mark.slow
 @pytest.mark.timeout(600)
-def test_expert_solves_a_spatial_task_from_a_fixed_init_state():
-    env = LiberoEnv(("spatial", 0), cameras=())
+@pytest.mark.parametrize("suite, task", [
+    ("spatial", 0),  # pick-and-place onto a plate (bowl rim pinch)
+    ("goal", 0),  # "open the middle drawer of the cabinet" (horizontal pinch of the handle bar)
+    ("goal", 7),  # "turn on the stove" (pinch the knob, turn the wrist about its pivot)
+    ("long", 2),  # "turn on the stove and put the moka pot on it" (knob, then a handle grasp)
+])
+def test_expert_solves_a_task_from_a_fixed_init_state(suite, task):
+    env = LiberoEnv((suite, task), cameras=())
     result = run_expert(env, rng=np.random.default_rng(0), init_state_index=0)
     assert result.success, result.reason
     assert env.raw.check_success()
@@ -28,33 +34,3 @@ def test_unsupported_goal_makes_the_expert_give_up_without_moving():
     expert = make_expert(env.raw, rng=np.random.default_rng(0))
     assert expert.gave_up and "stack" in expert.failure_reason
     np.testing.assert_array_equal(expert.act(env.raw_obs)[:6], np.zeros(6))
-
-
-@pytest.mark.slow
-@pytest.mark.timeout(600)
-def test_expert_opens_a_drawer():
-    # libero_goal 0: "open the middle drawer of the cabinet" (horizontal pinch of the handle bar).
-    env = LiberoEnv(("goal", 0), cameras=())
-    result = run_expert(env, rng=np.random.default_rng(0), init_state_index=0)
-    assert result.success, result.reason
-    assert env.raw.check_success()
-
-
-@pytest.mark.slow
-@pytest.mark.timeout(600)
-def test_expert_turns_on_the_stove():
-    # libero_goal 7: "turn on the stove" (pinch the knob, turn the wrist about its pivot).
-    env = LiberoEnv(("goal", 7), cameras=())
-    result = run_expert(env, rng=np.random.default_rng(0), init_state_index=0)
-    assert result.success, result.reason
-    assert env.raw.check_success()
-
-
-@pytest.mark.slow
-@pytest.mark.timeout(600)
-def test_expert_grasps_a_moka_pot_by_its_handle():
-    # libero_10 2: "turn on the stove and put the moka pot on it" (knob, then a part grasp).
-    env = LiberoEnv(("long", 2), cameras=())
-    result = run_expert(env, rng=np.random.default_rng(0), init_state_index=0)
-    assert result.success, result.reason
-    assert env.raw.check_success()
