@@ -38,7 +38,6 @@ from edpa.attacks.patch import (
     atomic_write,
     patch_side,
     random_top_left,
-    safetensors_problem,
 )
 
 __all__ = [

@@ -138,7 +138,6 @@ def plan_grasps(
     others = obstacle_points(scene, exclude=(name,))
     bottom, top = own[:, 2].min(), own[:, 2].max()
     floor = bottom if support_z is None else support_z
-    height = top - bottom
     centre_xy = (own[:, :2].min(axis=0) + own[:, :2].max(axis=0)) / 2
     candidates: list[tuple[float, GraspPlan]] = []
 

@@ -33,5 +33,6 @@ __all__ = [
     "make_config",
     "make_model",
     "model_class",
+    "save_untrained",
     "train_policy",
 ]
