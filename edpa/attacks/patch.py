@@ -19,16 +19,14 @@ Example::
 
 from __future__ import annotations
 
-import contextlib
 import math
 import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import torch
 
-from edpa.io import read_safetensors, safetensors_problem  # noqa: F401  (safetensors_problem re-exported)
+from edpa.io import atomic_path, read_safetensors, safetensors_problem  # noqa: F401  (safetensors_problem re-exported)
 
 __all__ = [
     "DEFAULT_AREA_FRACTION",
@@ -44,7 +42,6 @@ __all__ = [
     "load_patches",
     "patch_png_path",
     "safetensors_problem",
-    "atomic_write",
 ]
 
 # The paper's (and Wang et al.'s) 50x50 patch on a 224x224 frame. 2500 / 50176 = 0.0498, but the side is
@@ -239,20 +236,6 @@ def patch_png_path(path: str | os.PathLike, camera: str) -> Path:
     return path.with_name(f"{path.stem}.{camera}.png")
 
 
-def atomic_write(target: Path, write) -> None:
-    """Write via a temp file in the same directory, then ``os.replace``: readers never see half a file."""
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, target)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
-
-
 def _check_camera_name(camera) -> None:
     if not isinstance(camera, str) or not camera or any(c in camera for c in "/\\\0") or camera.startswith("."):
         raise PatchFileError(f"camera name must be a plain non-empty string, got {camera!r}")
@@ -294,13 +277,15 @@ def save_patches(
             raise PatchFileError(str(error)) from None
         tensors[camera] = patch.detach().to("cpu", torch.float32).contiguous().clone()
 
-    atomic_write(path, lambda tmp: save_file(tensors, tmp, metadata=metadata))
+    with atomic_path(path) as tmp:
+        save_file(tensors, str(tmp), metadata=metadata)
     written = [path]
     if png:
         for camera, patch in tensors.items():
             pixels = (patch.permute(1, 2, 0) * 255.0).round().to(torch.uint8).numpy()
             target = patch_png_path(path, camera)
-            atomic_write(target, lambda tmp, px=pixels: Image.fromarray(px, mode="RGB").save(tmp, format="PNG"))
+            with atomic_path(target) as tmp:
+                Image.fromarray(pixels, mode="RGB").save(tmp, format="PNG")
             written.append(target)
     return written
 

@@ -35,10 +35,10 @@ from edpa.attacks.edpa import EDPAObjective, check_text_embeddings, edpa_inner_s
 from edpa.attacks.patch import (
     DEFAULT_AREA_FRACTION,
     apply_patch,
-    atomic_write,
     patch_side,
     random_top_left,
 )
+from edpa.io import atomic_path
 
 __all__ = [
     "TRAINABLE",
@@ -352,7 +352,8 @@ def save_encoder(path: str | os.PathLike, state_dict: Mapping[str, torch.Tensor]
         tensors[key] = value.detach().cpu().contiguous().clone()
     if not tensors:
         raise EncoderFileError("empty state_dict")
-    atomic_write(path, lambda tmp: save_file(tensors, tmp, metadata=metadata))
+    with atomic_path(path) as tmp:
+        save_file(tensors, str(tmp), metadata=metadata)
     return path
 
 
