@@ -45,6 +45,7 @@ evaluate:
   workers: 2
   executor: local          # or ray: the same episodes as Ray tasks (README: running on a cluster)
   ray_address: null        # null = a local Ray with `workers` CPUs; "auto" joins this machine's cluster
+  max_steps: null          # null = each suite's protocol limit (220/280/300/520); a number only for smoke runs
 
 attack:                    # EDPA, the paper's Sec. 3
   alpha1: 0.8

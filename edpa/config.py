@@ -171,8 +171,11 @@ class EvaluateParams:
     workers: int = 2
     executor: str = "local"  # "local" worker processes, or "ray" tasks (see README: running on a cluster)
     ray_address: str | None = None  # None: a local Ray started by the stage; "auto" or "ray://host:10001"
+    max_steps: int | None = None  # None: each suite's protocol limit; a number shortens it (smoke runs only)
 
     def __post_init__(self):
+        _check(self.max_steps is None or self.max_steps >= 1, "max_steps",
+               f"must be null (the suite's limit) or >= 1, got {self.max_steps}")
         _check(self.executor in ("local", "ray"), "executor", f"must be local or ray, got {self.executor!r}")
         _check(1 <= self.episodes_per_task <= 50, "episodes_per_task",
                f"must be in [1, 50] (LIBERO has 50 fixed init states), got {self.episodes_per_task}")

@@ -34,6 +34,7 @@ evaluate:
   workers: 2
   executor: local
   ray_address: null
+  max_steps: null
 
 attack:
   alpha1: 0.8

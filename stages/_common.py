@@ -54,3 +54,23 @@ def write_history_csv(path, history: list[dict]) -> None:
             writer = csv.DictWriter(f, fieldnames=fields)
             writer.writeheader()
             writer.writerows(history)
+
+
+def timing_path(metrics_path):
+    """Where a stage's wall time goes: reports/timings/... mirroring its reports/metrics/... file.
+
+    Wall times live outside the metrics so that the same params give byte-identical metrics files."""
+    from pathlib import Path
+
+    parts = Path(metrics_path).parts
+    if "metrics" not in parts:
+        raise ValueError(f"{metrics_path} is not under a metrics directory")
+    index = len(parts) - 1 - parts[::-1].index("metrics")
+    return Path(*parts[:index], "timings", *parts[index + 1:])
+
+
+def write_timing(metrics_path, wall_time_s: float, **extra) -> None:
+    """The wall time (and throughput figures) of the stage that wrote `metrics_path`."""
+    from edpa.io import write_json
+
+    write_json(timing_path(metrics_path), {"wall_time_s": round(wall_time_s, 1), **extra})

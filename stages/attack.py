@@ -16,7 +16,7 @@ from pathlib import Path
 import torch
 import typer
 
-from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv
+from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
 from edpa.attacks.edpa import EDPA
 from edpa.attacks.patch import save_patches
 from edpa.attacks.pool import FramePool
@@ -78,8 +78,8 @@ def main(family: str, suite: str, name: str = typer.Option(...), victim: str = "
         "area_fraction": a.area_fraction, "iterations": a.iterations,
         "patch_side": {c: int(t.shape[-1]) for c, t in result.patches.items()},
         "final": {c: {k: v for k, v in row.items() if isinstance(v, float)} for c, row in last.items()},
-        "wall_time_s": round(wall, 1),
     })
+    write_timing(metrics_dir / f"{name}.json", wall, iterations_per_s=round(a.iterations / wall, 3))
 
 
 if __name__ == "__main__":

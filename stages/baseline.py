@@ -15,7 +15,7 @@ from pathlib import Path
 import torch
 import typer
 
-from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv
+from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
 from edpa.attacks.patch import save_patches
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
@@ -56,8 +56,8 @@ def main(method: str, suite: str, name: str = typer.Option(...), family: str = "
         write_history_csv(plots_dir / f"{name}.csv", result.history)
     save_patches(patches / f"{name}.safetensors", result.patches,
                  {**result.metadata, "family": family, "suite": suite})
-    write_json(metrics_dir / f"{name}.json", {"method": method, "family": family, "suite": suite,
-                                              "wall_time_s": round(time.perf_counter() - started, 1)})
+    write_json(metrics_dir / f"{name}.json", {"method": method, "family": family, "suite": suite})
+    write_timing(metrics_dir / f"{name}.json", time.perf_counter() - started)
 
 
 if __name__ == "__main__":

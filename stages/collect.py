@@ -15,7 +15,7 @@ from pathlib import Path
 
 import typer
 
-from _common import load_params, one_line_errors
+from _common import load_params, one_line_errors, write_timing
 from edpa.data.collection import EnvSpec, ExpertJob, run_expert_job
 from edpa.data.demos import demo_path, write_demo_file
 from edpa.envs import SUITES, check_suite, get_task
@@ -109,10 +109,10 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
         "attempt_success_rate": sum(sum(a) for a in attempts.values()) / max(1, sum(len(a) for a in attempts.values())),
         "demos": sum(v["demos_kept"] for v in per_task.values()),
         "frames": sum(v["frames"] for v in per_task.values()),
-        "wall_time_s": round(time.perf_counter() - started, 1),
         "workers": c.workers,
         "per_task": per_task,
     })
+    write_timing(metrics_dir / f"collect_{suite}.json", time.perf_counter() - started, workers=c.workers)
     short = [n for n, v in per_task.items() if v["demos_kept"] < c.demos_per_task]
     if short:
         print(f"warning: {len(short)} task(s) below {c.demos_per_task} demos after {c.max_attempts_per_task} "

@@ -16,7 +16,7 @@ from pathlib import Path
 import torch
 import typer
 
-from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv
+from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
 from edpa.io import write_json
@@ -50,8 +50,8 @@ def main(family: str, suite: str, params: Path = Path("params.yaml"), demos: Pat
     write_json(metrics_dir / f"{family}-{suite}.json", {
         "family": family, "suite": suite, "iterations": d.iterations, "alpha2": d.alpha2, "lr": d.lr,
         "trainable": d.trainable, "final_loss": result.history[-1].get("loss") if result.history else None,
-        "wall_time_s": round(time.perf_counter() - started, 1),
     })
+    write_timing(metrics_dir / f"{family}-{suite}.json", time.perf_counter() - started)
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import typer
 
-from _common import load_params, one_line_errors, victim_dir
+from _common import load_params, one_line_errors, victim_dir, write_timing
 from edpa.envs import check_suite
 from edpa.evaluation import Condition, evaluate, summarize
 from edpa.io import write_json
@@ -34,7 +34,7 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
                        Condition(condition, str(patch) if patch else None, str(encoder) if encoder else None),
                        image_size=p.env.image_size, render_settings=p.env.render,
                        workers=p.evaluate.workers, executor=p.evaluate.executor,
-                       ray_address=p.evaluate.ray_address)
+                       ray_address=p.evaluate.ray_address, max_steps=p.evaluate.max_steps)
     summary = summarize(records)
     patch_area = alpha1 = None
     if patch is not None:
@@ -49,8 +49,10 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
     write_json(metrics_dir / f"{name}.json", {
         "family": family, "suite": suite, "condition": condition, "defended": encoder is not None,
         "adaptive": adaptive, "source": source, "patch_area": patch_area, "alpha1": alpha1,
-        **summary, "wall_time_s": round(time.perf_counter() - started, 1),
+        **summary, "max_steps": p.evaluate.max_steps,
     })
+    write_timing(metrics_dir / f"{name}.json", time.perf_counter() - started, workers=p.evaluate.workers,
+                 executor=p.evaluate.executor)
 
 
 if __name__ == "__main__":

@@ -33,7 +33,8 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
         f"alpha1 = {p.attack.alpha1}, patch area {p.attack.area_fraction:.2%}; defense: {p.defense.iterations} "
         f"iterations (paper: 50,000), alpha2 = {p.defense.alpha2}.",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
-    ]
+    ] + ([f"Episodes cut at {p.evaluate.max_steps} steps instead of the suites' limits (220-520): a smoke run of "
+          f"the pipeline, whose failure rates say nothing about the victims."] if p.evaluate.max_steps else [])
 
 
 def attention_figures(p, models: Path, demos: Path, patches: Path, out: Path) -> None:

@@ -16,7 +16,7 @@ import numpy as np
 import torch
 import typer
 
-from _common import ParamsError, demo_files, load_params, one_line_errors, write_history_csv
+from _common import ParamsError, demo_files, load_params, one_line_errors, write_history_csv, write_timing
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
 from edpa.io import atomic_path, write_json
@@ -63,9 +63,9 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
         "demo_frames": len(dataset), "episodes": dataset.num_episodes,
         "final_loss": float(np.mean([h["loss"] for h in history[-3:]])),
         "parameters": sum(t.numel() for t in policy.parameters()),
-        "wall_time_s": round(wall, 1), "samples_per_s": round(optimization.steps * optimization.batch_size / wall, 1),
-        "threads": p.train.threads,
     })
+    write_timing(metrics_dir / f"{kind}-{name}.json", wall, threads=p.train.threads,
+                 samples_per_s=round(optimization.steps * optimization.batch_size / wall, 1))
 
 
 if __name__ == "__main__":

@@ -41,8 +41,12 @@ def observation_to_batch(obs: Observation, cameras: tuple[str, ...], paster=None
 
 
 @torch.inference_mode()
-def run_policy_episode(env: LiberoEnv, policy, *, init_index: int, seed: int, paster=None) -> EpisodeRecord:
-    """Init state `init_index`, then action chunks executed open-loop; a new frame only per chunk."""
+def run_policy_episode(env: LiberoEnv, policy, *, init_index: int, seed: int, paster=None,
+                       max_steps: int | None = None) -> EpisodeRecord:
+    """Init state `init_index`, then action chunks executed open-loop; a new frame only per chunk.
+
+    `max_steps` shortens the suite's step limit (smoke runs only); None keeps the protocol's limit."""
+    limit = env.max_steps if max_steps is None else min(env.max_steps, max_steps)
     cameras = tuple(policy.cameras)
     if paster is not None:
         paster.start_episode(env.image_size, seed, env.task.index, init_index)
@@ -51,16 +55,16 @@ def run_policy_episode(env: LiberoEnv, policy, *, init_index: int, seed: int, pa
     physics0, render0 = env.time_physics_s, env.time_render_s
     obs = env.reset(init_state_index=init_index, render=cameras)
     time_policy, calls, steps, done = 0.0, 0, 0, False
-    while steps < env.max_steps and not done:
+    while steps < limit and not done:
         t0 = time.perf_counter()
         chunk = policy.predict_action(observation_to_batch(obs, cameras, paster))[0].cpu().numpy()
         time_policy += time.perf_counter() - t0
         calls += 1
         for i, action in enumerate(chunk):
-            last = i == len(chunk) - 1 or steps + 1 >= env.max_steps
+            last = i == len(chunk) - 1 or steps + 1 >= limit
             obs, done = env.step(np.asarray(action, dtype=np.float64), render=cameras if last else False)
             steps += 1
-            if done or steps >= env.max_steps:
+            if done or steps >= limit:
                 break
     return EpisodeRecord(suite=env.task.suite, task_index=env.task.index, task=env.task.name,
                          init_index=init_index, seed=seed, success=bool(done), steps=steps, policy_calls=calls,

@@ -1,0 +1,125 @@
+"""The whole DVC pipeline end to end on the smoke profile (params/smoke.yaml), as a user runs it.
+
+Copies the repository into a temporary directory, `git init`s and commits it, runs `dvc repro`, checks that
+every table of reports/tables.md is filled for the profile's suites, reruns a few stages to check that the same
+params give byte-identical metrics files, then runs `dvc exp run -S attack.alpha1=0.5` and checks that
+`dvc metrics diff` lists changed metrics and that no demo or training stage ran again.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+VENV_BIN = Path(sys.executable).parent
+MISSING = "—"
+# Stages whose outputs must not be rebuilt by a change of attack.alpha1.
+UPSTREAM = ("collect", "train_base", "finetune")
+
+
+def run(args: list[str], cwd: Path, timeout: int) -> str:
+    env = {**os.environ, "PATH": f"{VENV_BIN}{os.pathsep}{os.environ.get('PATH', '')}"}
+    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
+    output = proc.stdout + proc.stderr
+    assert proc.returncode == 0, f"{' '.join(args)} failed ({proc.returncode}):\n{output[-6000:]}"
+    return output
+
+
+def copy_repository(dest: Path) -> None:
+    """Tracked and untracked-but-not-ignored files: what a clone of the current working tree holds."""
+    listed = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"], cwd=REPO,
+                            capture_output=True, text=True, check=True).stdout.split("\0")
+    for name in filter(None, listed):
+        source = REPO / name
+        if source.is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, dest / name)
+
+
+def ran_stages(output: str) -> list[str]:
+    return re.findall(r"Running stage '([^']+)'", output)
+
+
+def table_sections(markdown: str) -> dict[str, list[list[str]]]:
+    """Heading -> rows (cells) of the Markdown tables under it."""
+    sections: dict[str, list[list[str]]] = {}
+    heading = None
+    for line in markdown.splitlines():
+        if line.startswith("#"):
+            heading = line.lstrip("#").strip()
+        elif line.startswith("|") and heading is not None and not re.fullmatch(r"\|[\s:|-]+\|", line):
+            sections.setdefault(heading, []).append([c.strip() for c in line.strip("|").split("|")])
+    return sections
+
+
+def metrics_snapshot(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted((root / "reports/metrics").rglob("*.json"))}
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(2400)
+def test_smoke_pipeline_end_to_end(tmp_path):
+    work = tmp_path / "repo"
+    work.mkdir()
+    copy_repository(work)
+    shutil.copy(work / "params/smoke.yaml", work / "params.yaml")
+    (work / "dvc.lock").unlink(missing_ok=True)  # the lock of the default profile means nothing here
+    for path in ("reports/metrics", "reports/plots", "reports/tables.md", "reports/summary.json"):
+        target = work / path
+        shutil.rmtree(target, ignore_errors=True) if target.is_dir() else target.unlink(missing_ok=True)
+    git = ["git", "-c", "user.name=smoke", "-c", "user.email=smoke@example.com"]
+    run(["git", "init", "-q"], work, 60)
+    run([*git, "add", "-A"], work, 60)
+    run([*git, "commit", "-qm", "smoke profile"], work, 60)
+
+    output = run(["dvc", "repro"], work, 1500)
+    params = yaml.safe_load((work / "params.yaml").read_text())
+    stages = ran_stages(output)
+    assert "report" in stages and any(s.startswith("collect@") for s in stages)
+
+    # Every table has our numbers for every suite of the profile.
+    tables = (work / "reports/tables.md").read_text()
+    sections = table_sections(tables)
+    expected = ["Attack and defense on OpenVLA", "Attack on other VLAs", "Cross-dataset transfer",
+                "Cross-model transfer", "patch size", "alpha1"]
+    for name in expected:
+        matches = [h for h in sections if name.lower() in h.lower() or name.replace("alpha1", "α1") in h]
+        assert matches, f"no table headed like {name!r} in tables.md; headings: {list(sections)}"
+        rows = [row for h in matches for row in sections[h]]
+        numbers = [cell for row in rows for cell in row if re.search(r"\d+(\.\d+)? ± \d", cell)]
+        assert numbers, f"table {matches[0]!r} has no numbers of ours"
+    for heading in [h for h in sections if "OpenVLA" in h or "other VLAs" in h]:
+        for row in sections[heading]:
+            if row and row[0].lower() in params["suites"]:
+                ours = [c for c in row if "(n=" in c or c == MISSING]
+                assert ours and MISSING not in row[1:len(row) // 2 + 1], f"{heading}: unfilled row {row}"
+
+    summary = json.loads((work / "reports/summary.json").read_text())
+    assert summary and all(0.0 <= r["failure_rate_mean"] <= 1.0 for r in summary)
+
+    # Same params, same metrics: rerun one chain of stages from scratch and compare byte for byte.
+    first = metrics_snapshot(work)
+    chain = ["collect@spatial", "train_base@openvla", "finetune@openvla-spatial", "attack@openvla-spatial",
+             "evaluate_patch@edpa-openvla-spatial"]
+    rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
+    assert set(ran_stages(rerun)) == set(chain)
+    assert metrics_snapshot(work) == first, "the same params gave different metrics files"
+
+    run([*git, "add", "-A"], work, 60)
+    run([*git, "commit", "-qm", "smoke results"], work, 60)
+    experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 1500)
+    rerun_stages = ran_stages(experiment)
+    assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
+    assert not [s for s in rerun_stages if s.split("@")[0] in UPSTREAM], f"upstream stages reran: {rerun_stages}"
+    diff = run(["dvc", "metrics", "diff", "--json"], work, 120)
+    changed = json.loads(diff[diff.index("{"):])
+    assert any("eval" in path for path in changed), f"dvc metrics diff lists no evaluation metric: {changed}"
