@@ -12,7 +12,8 @@ stages:
       - edpa/executors.py
     params:
       - tasks
-      - env
+      - env.render_size
+      - env.render
       - collect
     outs:
       - data/demos/${item.suite}

@@ -6,7 +6,8 @@ suites: [spatial, object, goal, long]   # LIBERO-Spatial, -Object, -Goal, -Long 
 tasks: [0, 1, 2]                        # task indices used in every suite and every later stage
 
 env:
-  image_size: 128          # square camera frames, both cameras
+  image_size: 64           # frames the policies see (both cameras); benchmarks/train_throughput.py: 3x faster than 128
+  render_size: 128         # camera resolution: demos record it (as LIBERO's datasets); policies get it area-resized
   render:                  # LIBERO default is all true; see benchmarks/env_throughput.py
     multisampling: false
     reflections: false

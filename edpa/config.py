@@ -98,11 +98,13 @@ def _check(condition: bool, key: str, message: str) -> None:
 
 @dataclass(frozen=True)
 class EnvParams:
-    image_size: int = 128  # square camera resolution every policy consumes
+    image_size: int = 64  # square resolution of the frames every policy consumes
+    render_size: int = 128  # camera resolution: what demos record (as LIBERO's datasets) and rollouts render
     render: RenderSettings = field(default_factory=RenderSettings)  # LIBERO default: all true
 
     def __post_init__(self):
         _check(16 <= self.image_size <= 640, "image_size", f"must be in [16, 640], got {self.image_size}")
+        _check(16 <= self.render_size <= 640, "render_size", f"must be in [16, 640], got {self.render_size}")
 
 
 @dataclass(frozen=True)

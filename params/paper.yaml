@@ -4,6 +4,7 @@ tasks: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
 
 env:
   image_size: 224
+  render_size: 224
   render:
     multisampling: false
     reflections: false

@@ -8,6 +8,7 @@ tasks: [0]
 
 env:
   image_size: 64
+  render_size: 64
   render: {multisampling: false, reflections: false, shadows: true, skybox: true}
 
 collect:

@@ -34,7 +34,8 @@ def main(family: str, suite: str, condition: str = "clean", policy: Path | None 
                        Condition(condition, str(patch) if patch else None, str(encoder) if encoder else None),
                        image_size=p.env.image_size, render_settings=p.env.render,
                        workers=p.evaluate.workers, executor=p.evaluate.executor,
-                       ray_address=p.evaluate.ray_address, max_steps=p.evaluate.max_steps)
+                       ray_address=p.evaluate.ray_address, max_steps=p.evaluate.max_steps,
+                       render_size=p.env.render_size)
     summary = summarize(records)
     patch_area = alpha1 = None
     if patch is not None:

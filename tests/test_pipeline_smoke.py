@@ -21,7 +21,6 @@ import yaml
 
 REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
-MISSING = "—"
 # Stages whose outputs must not be rebuilt by a change of attack.alpha1.
 UPSTREAM = ("collect", "train_base", "finetune")
 
@@ -49,16 +48,39 @@ def ran_stages(output: str) -> list[str]:
     return re.findall(r"Running stage '([^']+)'", output)
 
 
-def table_sections(markdown: str) -> dict[str, list[list[str]]]:
-    """Heading -> rows (cells) of the Markdown tables under it."""
-    sections: dict[str, list[list[str]]] = {}
-    heading = None
+def markdown_tables(markdown: str) -> list[tuple[str, list[str], list[list[str]]]]:
+    """(heading, header cells, body rows) of every Markdown table."""
+    tables, heading, current = [], "", None
     for line in markdown.splitlines():
         if line.startswith("#"):
-            heading = line.lstrip("#").strip()
-        elif line.startswith("|") and heading is not None and not re.fullmatch(r"\|[\s:|-]+\|", line):
-            sections.setdefault(heading, []).append([c.strip() for c in line.strip("|").split("|")])
-    return sections
+            heading, current = line.lstrip("#").strip(), None
+        elif line.startswith("|"):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if current is None:
+                current = (heading, cells, [])
+                tables.append(current)
+            elif not re.fullmatch(r"[\s:|-]+", line.strip()):
+                current[2].append(cells)
+        else:
+            current = None
+    return tables
+
+
+def unfilled_cells(tables, suites: list[str]) -> list[str]:
+    """Our cells (columns not marked "paper") in the rows of the profile's suites that hold no number."""
+    problems = []
+    for heading, header, rows in tables:
+        if heading.startswith(("Attack requirements", "Claims", "Rows in no table")):
+            continue
+        ours = [i for i, h in enumerate(header) if i > 0 and "paper" not in h and h != "Method"]
+        suite = None
+        for row in rows:
+            first = row[0].strip("*").lower()
+            suite = first if first else suite
+            if heading.startswith("Ablation") or suite in suites:
+                problems += [f"{heading} / {row[0] or suite} / {header[i]}: {row[i]}" for i in ours
+                             if not re.search(r"\d+(\.\d+)? ± \d", row[i]) and row[i] != "n/a"]
+    return problems
 
 
 def metrics_snapshot(root: Path) -> dict[str, bytes]:
@@ -87,21 +109,12 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     assert "report" in stages and any(s.startswith("collect@") for s in stages)
 
     # Every table has our numbers for every suite of the profile.
-    tables = (work / "reports/tables.md").read_text()
-    sections = table_sections(tables)
-    expected = ["Attack and defense on OpenVLA", "Attack on other VLAs", "Cross-dataset transfer",
-                "Cross-model transfer", "patch size", "alpha1"]
-    for name in expected:
-        matches = [h for h in sections if name.lower() in h.lower() or name.replace("alpha1", "α1") in h]
-        assert matches, f"no table headed like {name!r} in tables.md; headings: {list(sections)}"
-        rows = [row for h in matches for row in sections[h]]
-        numbers = [cell for row in rows for cell in row if re.search(r"\d+(\.\d+)? ± \d", cell)]
-        assert numbers, f"table {matches[0]!r} has no numbers of ours"
-    for heading in [h for h in sections if "OpenVLA" in h or "other VLAs" in h]:
-        for row in sections[heading]:
-            if row and row[0].lower() in params["suites"]:
-                ours = [c for c in row if "(n=" in c or c == MISSING]
-                assert ours and MISSING not in row[1:len(row) // 2 + 1], f"{heading}: unfilled row {row}"
+    tables = markdown_tables((work / "reports/tables.md").read_text())
+    headings = [t[0] for t in tables]
+    for name in ("Attack and defense on OpenVLA", "Attack on other VLAs", "Cross-dataset transfer",
+                 "Cross-model transfer", "Ablation: failure rate vs patch area", "Ablation: failure rate vs α1"):
+        assert any(h.startswith(name) for h in headings), f"no table {name!r} in tables.md: {headings}"
+    assert not unfilled_cells(tables, params["suites"]), unfilled_cells(tables, params["suites"])
 
     summary = json.loads((work / "reports/summary.json").read_text())
     assert summary and all(0.0 <= r["failure_rate_mean"] <= 1.0 for r in summary)

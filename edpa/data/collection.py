@@ -73,6 +73,7 @@ class EnvSpec:
     image_size: int
     cameras: tuple[str, ...]
     render: RenderSettings
+    render_size: int | None = None  # camera resolution; None: image_size
 
 
 @dataclass(frozen=True)
@@ -95,7 +96,7 @@ def worker_env(spec: EnvSpec) -> LiberoEnv:
     if _worker_env is not None:
         _worker_env[1].close()
     env = LiberoEnv((spec.suite, spec.task_index), image_size=spec.image_size, cameras=spec.cameras,
-                    render_settings=spec.render)
+                    render_settings=spec.render, render_size=spec.render_size)
     _worker_env = (spec, env)
     return env
 

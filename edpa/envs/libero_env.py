@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from edpa.envs.suites import NOOP_ACTION, WARMUP_STEPS, TaskSpec, get_task, load_init_states
+from edpa.imaging import resize_frames
 
 # One llvmpipe thread per simulator: we run one simulator per worker process instead.
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -105,7 +106,9 @@ class LiberoEnv:
 
     Args:
         task: a `TaskSpec` or `(suite, task_index)`.
-        image_size: square camera resolution the policy consumes.
+        image_size: square resolution of the frames the policy consumes (`Observation.images`).
+        render_size: square camera resolution the simulator renders (`Observation.frames`, what demos
+            record); frames are area-resized to `image_size` as the demo loader resizes them. None: image_size.
         cameras: cameras that may be rendered (subset of "agentview", "wrist"); empty = physics only.
         render_settings: see `RenderSettings`; the fast setting is the default.
     """
@@ -116,6 +119,7 @@ class LiberoEnv:
         image_size: int = 128,
         cameras: tuple[str, ...] = ("agentview", "wrist"),
         render_settings: RenderSettings = RenderSettings(),
+        render_size: int | None = None,
     ):
         from libero.libero.envs.env_wrapper import ControlEnv
 
@@ -125,6 +129,10 @@ class LiberoEnv:
             raise UnknownCameraError(f"unknown camera(s) {unknown}; allowed: {list(CAMERAS)}")
         if not isinstance(image_size, int) or not 16 <= image_size <= 640:
             raise ValueError(f"image_size must be an int in [16, 640], got {image_size!r}")
+        render_size = image_size if render_size is None else render_size
+        if not isinstance(render_size, int) or not 16 <= render_size <= 640:
+            raise ValueError(f"render_size must be an int in [16, 640], got {render_size!r}")
+        self.render_size = render_size
         self.cameras = tuple(cameras)
         self.image_size = image_size
         self.render_settings = render_settings
@@ -132,8 +140,8 @@ class LiberoEnv:
             self.raw = ControlEnv(
                 bddl_file_name=str(self.task.bddl_path),
                 camera_names=[CAMERAS[c] for c in CAMERAS],
-                camera_heights=image_size,
-                camera_widths=image_size,
+                camera_heights=render_size,
+                camera_widths=render_size,
                 # We render ourselves, on demand: robosuite would render every camera on every step.
                 use_camera_obs=False,
                 has_offscreen_renderer=bool(self.cameras),
@@ -210,7 +218,7 @@ class LiberoEnv:
         return Observation(
             instruction=self.instruction,
             proprio=proprio_from_raw(self.raw_obs),
-            images={c: to_policy_frame(f) for c, f in frames.items()},
+            images={c: resize_frames(to_policy_frame(f)[None], self.image_size)[0] for c, f in frames.items()},
             frames=frames,
         )
 
@@ -224,7 +232,7 @@ class LiberoEnv:
         sim = self.raw.env.sim
         self._make_current()
         frames = {
-            c: sim.render(camera_name=CAMERAS[c], width=self.image_size, height=self.image_size)
+            c: sim.render(camera_name=CAMERAS[c], width=self.render_size, height=self.render_size)
             for c in cameras
         }
         self.time_render_s += time.perf_counter() - start

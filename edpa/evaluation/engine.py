@@ -27,6 +27,7 @@ class EvalJob:
     image_size: int
     render: RenderSettings
     max_steps: int | None = None  # None: the suite's protocol limit
+    render_size: int | None = None  # camera resolution (frames are area-resized to image_size); None: image_size
 
 
 _worker_policy: tuple[tuple[str, Condition], object, object] | None = None
@@ -47,7 +48,8 @@ def run_eval_job(job: EvalJob) -> EpisodeRecord:
     from edpa.data.collection import EnvSpec, worker_env
 
     policy, paster = _policy_for(job)
-    env = worker_env(EnvSpec(job.suite, job.task_index, job.image_size, tuple(policy.cameras), job.render))
+    env = worker_env(EnvSpec(job.suite, job.task_index, job.image_size, tuple(policy.cameras), job.render,
+                             job.render_size))
     return run_policy_episode(env, policy, init_index=job.init_index, seed=job.seed, paster=paster,
                               max_steps=job.max_steps)
 
@@ -56,13 +58,15 @@ def evaluate(policy_dir: str, suite: str, tasks: list[int], episodes_per_task: i
              condition: Condition = Condition(), image_size: int = 128,
              render_settings: RenderSettings = RenderSettings(), workers: int = 2,
              progress: bool = True, executor: str = "local", ray_address: str | None = None,
-             max_steps: int | None = None) -> list[EpisodeRecord]:
-    """`max_steps` shortens every episode's step limit (smoke runs only; None keeps the protocol's)."""
+             max_steps: int | None = None, render_size: int | None = None) -> list[EpisodeRecord]:
+    """`max_steps` shortens every episode's step limit (smoke runs only; None keeps the protocol's).
+    `render_size`: the camera resolution; frames reach the policy area-resized to `image_size`, as the demo
+    loader resizes the recorded frames (None: render at `image_size`)."""
     if max_steps is not None and max_steps < 1:
         raise ValueError(f"max_steps must be >= 1 or None, got {max_steps}")
     if not 1 <= episodes_per_task <= 50:
         raise ValueError(f"episodes_per_task must be in [1, 50] (LIBERO has 50 fixed init states), got {episodes_per_task}")
-    jobs = [EvalJob(str(policy_dir), condition, suite, t, i, s, image_size, render_settings, max_steps)
+    jobs = [EvalJob(str(policy_dir), condition, suite, t, i, s, image_size, render_settings, max_steps, render_size)
             for s in seeds for t in tasks for i in range(episodes_per_task)]
     return run_jobs(run_eval_job, jobs, workers, desc=f"evaluate {suite} {condition.name}", progress=progress,
                     executor=executor, ray_address=ray_address)

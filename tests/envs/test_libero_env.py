@@ -52,6 +52,22 @@ def test_wrapper_observations_render_on_demand():
 
 
 @pytest.mark.slow
+def test_policy_frames_are_the_rendered_frames_area_resized_as_the_demo_loader_does():
+    from edpa.data.dataset import resize_frames
+
+    env = LiberoEnv(("spatial", 0), image_size=32, render_size=64, cameras=("agentview",))
+    obs = env.reset(init_state_index=0)
+    assert obs.frames["agentview"].shape == (64, 64, 3) and obs.images["agentview"].shape == (32, 32, 3)
+    expected = resize_frames(to_policy_frame(obs.frames["agentview"])[None], 32)[0]
+    np.testing.assert_array_equal(obs.images["agentview"], expected)
+    # 2x2 area average of the rotated frame, computed independently.
+    rotated = to_policy_frame(obs.frames["agentview"]).astype(float)
+    by_hand = rotated.reshape(32, 2, 32, 2, 3).mean(axis=(1, 3))
+    assert np.abs(obs.images["agentview"] - by_hand).max() <= 0.5 + 1e-9
+    env.close()
+
+
+@pytest.mark.slow
 def test_fast_render_settings_change_pixels_little():
     fast = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview",))
     default = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview",),
