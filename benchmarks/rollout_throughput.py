@@ -26,18 +26,20 @@ def main() -> None:
     parser.add_argument("--suite", default="spatial")
     parser.add_argument("--episodes", type=int, default=4, help="episodes per worker setting (task 0, inits 0..)")
     parser.add_argument("--families", default=",".join(FAMILIES))
+    parser.add_argument("--image-size", type=int, default=64, help="policy resolution (params: env.image_size)")
+    parser.add_argument("--render-size", type=int, default=128, help="camera resolution (params: env.render_size)")
     parser.add_argument("--out", default="reports/benchmarks/rollout_throughput.json")
     args = parser.parse_args()
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for family in args.families.split(","):
-            policy_dir = save_untrained(family, Path(tmp) / family)
+            policy_dir = save_untrained(family, Path(tmp) / family, config={"image_size": args.image_size})
             per_workers = {}
             for workers in (1, 2):
                 start = time.perf_counter()
                 records = evaluate(str(policy_dir), args.suite, [0], args.episodes, [0], workers=workers,
-                                   progress=False)
+                                   image_size=args.image_size, render_size=args.render_size, progress=False)
                 minutes = (time.perf_counter() - start) / 60
                 per_workers[workers] = {
                     "episodes_per_min": len(records) / minutes,
@@ -60,7 +62,8 @@ def main() -> None:
     for r in rows:
         print(f"{r['family']:12s} {r['workers_1']['episodes_per_min']:9.2f} {r['workers_2']['episodes_per_min']:9.2f} "
               f"{r['speedup_2_workers']:7.2f}x {r['share_physics']:8.0%} {r['share_render']:7.0%} {r['share_policy']:7.0%}")
-    result = {"suite": args.suite, "episodes": args.episodes, "target_speedup_2_workers": 1.7,
+    result = {"suite": args.suite, "episodes": args.episodes, "image_size": args.image_size,
+              "render_size": args.render_size, "target_speedup_2_workers": 1.7,
               "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores", "rows": rows}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

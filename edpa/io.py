@@ -49,12 +49,13 @@ def safetensors_problem(path: str | os.PathLike) -> str | None:
         head = handle.read(9)
     if len(head) < 9:
         return f"it is only {size} bytes long"
+    header_len = int.from_bytes(head[:8], "little")
+    # The structure first: a valid header length can itself start with byte 0x80 (640 = 0x280 does).
+    if 2 <= header_len <= size - 8 and head[8:9] == b"{":
+        return None
     if head[:1] == b"\x80" or head[:2] == b"PK":
         return "it looks like a pickle / torch.save file, which is never loaded (arbitrary code execution)"
-    header_len = int.from_bytes(head[:8], "little")
-    if header_len < 2 or header_len > size - 8 or head[8:9] != b"{":
-        return "its first bytes are not a safetensors header"
-    return None
+    return "its first bytes are not a safetensors header"
 
 
 def read_safetensors(path: str | Path, error: type[Exception], what: str,

@@ -11,10 +11,13 @@ from edpa.config import ParamsError, load_params  # noqa: F401  (re-exported for
 
 def one_line_errors(main: Callable) -> Callable:
     """Bad input ends the stage with one line naming the problem and a non-zero exit, not a traceback."""
+    from edpa.attacks.patch import PatchError
     from edpa.data.demos import DemoFileError
+    from edpa.defense.adversarial_finetune import EncoderFileError
     from edpa.envs.suites import MissingAssetsError, UnknownSuiteError, UnknownTaskError
 
-    expected = (ParamsError, DemoFileError, MissingAssetsError, UnknownSuiteError, UnknownTaskError)
+    expected = (ParamsError, DemoFileError, MissingAssetsError, UnknownSuiteError, UnknownTaskError, PatchError,
+                EncoderFileError)
 
     @functools.wraps(main)
     def wrapper(*args, **kwargs):

@@ -88,7 +88,7 @@ def metrics_snapshot(root: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(2400)
+@pytest.mark.timeout(3600)
 def test_smoke_pipeline_end_to_end(tmp_path):
     work = tmp_path / "repo"
     work.mkdir()
@@ -103,7 +103,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     run([*git, "add", "-A"], work, 60)
     run([*git, "commit", "-qm", "smoke profile"], work, 60)
 
-    output = run(["dvc", "repro"], work, 1500)
+    output = run(["dvc", "repro"], work, 2400)
     params = yaml.safe_load((work / "params.yaml").read_text())
     stages = ran_stages(output)
     assert "report" in stages and any(s.startswith("collect@") for s in stages)

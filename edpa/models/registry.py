@@ -61,14 +61,14 @@ def load_policy(directory: str | Path, device: str | torch.device = "cpu") -> VL
     return VLAPolicy.load(directory, device)
 
 
-def save_untrained(family: str, directory: str | Path, seed: int = 0) -> Path:
+def save_untrained(family: str, directory: str | Path, seed: int = 0, config: dict | None = None) -> Path:
     """A freshly initialised policy with arbitrary action statistics, saved: what throughput benchmarks and
     engine tests roll out (an untrained policy runs every episode to the step limit, as an attacked one)."""
     import numpy as np
 
     from edpa.models.normalization import ActionStats
 
-    policy = make_model(family)
+    policy = make_model(family, config)
     rng = np.random.default_rng(seed)
     policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (256, 7))),
                             ActionStats.from_array(rng.normal(size=(256, 8)), raw_dims=()))

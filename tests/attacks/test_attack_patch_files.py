@@ -48,6 +48,18 @@ def test_overwrite_replaces_the_file(tmp_path, patches):
     assert meta == {"v": "2"} and list(loaded) == ["agentview"] and torch.equal(loaded["agentview"], torch.zeros(3, 2, 2))
 
 
+def test_loads_a_file_whose_header_length_starts_with_the_pickle_byte(tmp_path, patches):
+    # Found in a real run: a random patch's 640-byte (0x280) header starts the file with 0x80 0x02, as a pickle.
+    path = tmp_path / "p.safetensors"
+    for padding in range(256):
+        save_patches(path, patches, {"method": "random", "note": "x" * padding}, png=False)
+        if path.read_bytes()[0] == 0x80:
+            break
+    assert path.read_bytes()[:1] == b"\x80"
+    loaded, meta = load_patches(path)
+    assert meta["method"] == "random" and torch.equal(loaded["wrist"], patches["wrist"])
+
+
 def test_refuses_a_pickle_without_unpickling_it(tmp_path, monkeypatch):
     path = tmp_path / "evil.safetensors"
     with open(path, "wb") as handle:

@@ -34,7 +34,7 @@ def test_unknown_suite_exits_with_one_line(tmp_path):
 
 @pytest.mark.slow
 def test_collect_writes_libero_demos_and_expert_metrics(tmp_path):
-    result = run_collect(tmp_path, "tasks: [0]\nenv:\n  image_size: 64\ncollect:\n  demos_per_task: 1\n"
+    result = run_collect(tmp_path, "tasks: [0]\nenv:\n  image_size: 32\n  render_size: 64\ncollect:\n  demos_per_task: 1\n"
                                    "  max_attempts_per_task: 3\n  oracle_inits: 1\n  workers: 1\n")
     assert result.returncode == 0, result.stderr[-2000:]
     metrics = json.loads((tmp_path / "metrics" / "collect_spatial.json").read_text())
@@ -44,5 +44,6 @@ def test_collect_writes_libero_demos_and_expert_metrics(tmp_path):
     (path,) = (tmp_path / "demos" / "spatial").glob("*_demo.hdf5")
     demo = read_demo_file(path)
     assert demo.attrs["mujoco_version"] and demo.attrs["robosuite_version"] == "1.4.0"
+    # Demos record the camera resolution (env.render_size), not the policies' (env.image_size).
     assert demo.episodes[0].frames["agentview"].shape[1:] == (64, 64, 3)
     assert len(DemoDataset([path], chunk=8)) == task["frames"]
