@@ -88,6 +88,7 @@ def metrics_snapshot(root: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.slow
+@pytest.mark.pipeline
 @pytest.mark.timeout(3600)
 def test_smoke_pipeline_end_to_end(tmp_path):
     work = tmp_path / "repo"
