@@ -66,18 +66,29 @@ def markdown_tables(markdown: str) -> list[tuple[str, list[str], list[list[str]]
     return tables
 
 
-def unfilled_cells(tables, suites: list[str]) -> list[str]:
-    """Our cells (columns not marked "paper") in the rows of the profile's suites that hold no number."""
+def ablation_labels(params: dict) -> dict[str, set[str]]:
+    """First-cell labels of the ablation rows the profile evaluates (its grid plus the main cells' value)."""
+    return {"α1": {f"{v:g}" for v in [*params["ablation"]["alpha1"], params["attack"]["alpha1"]]},
+            "patch area": {f"{100 * v:g}%" for v in [*params["ablation"]["area_fractions"],
+                                                     params["attack"]["area_fraction"]]}}
+
+
+def unfilled_cells(tables, params: dict) -> list[str]:
+    """Our cells (columns not marked "paper") that hold no number, in the rows of the profile's suites and of
+    its ablation values (the α1 table lists the paper's whole grid, evaluated or not)."""
     problems = []
     for heading, header, rows in tables:
         if heading.startswith(("Attack requirements", "Claims", "Rows in no table")):
             continue
         ours = [i for i, h in enumerate(header) if i > 0 and "paper" not in h and h != "Method"]
+        labels = next((v for k, v in ablation_labels(params).items()
+                       if heading.startswith(f"Ablation: failure rate vs {k}")), None)
         suite = None
         for row in rows:
             first = row[0].strip("*").lower()
             suite = first if first else suite
-            if heading.startswith("Ablation") or suite in suites:
+            evaluated = row[0].split(" ")[0] in labels if labels is not None else suite in params["suites"]
+            if evaluated:
                 problems += [f"{heading} / {row[0] or suite} / {header[i]}: {row[i]}" for i in ours
                              if not re.search(r"\d+(\.\d+)? ± \d", row[i]) and row[i] != "n/a"]
     return problems
@@ -115,7 +126,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     for name in ("Attack and defense on OpenVLA", "Attack on other VLAs", "Cross-dataset transfer",
                  "Cross-model transfer", "Ablation: failure rate vs patch area", "Ablation: failure rate vs α1"):
         assert any(h.startswith(name) for h in headings), f"no table {name!r} in tables.md: {headings}"
-    assert not unfilled_cells(tables, params["suites"]), unfilled_cells(tables, params["suites"])
+    assert not unfilled_cells(tables, params), unfilled_cells(tables, params)
 
     summary = json.loads((work / "reports/summary.json").read_text())
     assert summary and all(0.0 <= r["failure_rate_mean"] <= 1.0 for r in summary)
