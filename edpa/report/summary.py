@@ -211,9 +211,15 @@ def _describe_key(key: tuple) -> str:
     return ", ".join(parts)
 
 
+_RESULT_KEYS = ("failure_rate_mean", "failure_rate_std", "episodes", "seeds")
+
+
 def validate_rows(rows: Iterable[Mapping], *, settings: RunSettings | None = None,
                   names: Sequence[str] | None = None) -> list[dict]:
     """Check every row against the schema and that no two rows fill the same cell; return plain copies.
+
+    Two rows of the same cell with identical results (the same params evaluated by two stages) count once;
+    with different results they are an error.
 
     ``names`` (one per row, e.g. the metrics file each came from) makes the messages point at the source.
     """
@@ -226,9 +232,15 @@ def validate_rows(rows: Iterable[Mapping], *, settings: RunSettings | None = Non
         row = _check_row(row, where)
         key = _cell_key(row, settings)
         if key in seen:
-            raise SummaryError(f"{seen[key]} and {where} are the same cell ({_describe_key(key)}); each cell "
-                               "must be evaluated once")
-        seen[key] = where
+            # A sweep that contains the main setting (alpha1 = attack.alpha1, say) evaluates that cell twice
+            # with the same params; evaluation is seeded, so both must agree, and then they are one cell.
+            first_where, first = seen[key]
+            if all(first[k] == row[k] for k in _RESULT_KEYS):
+                continue
+            results = ", ".join(f"{k} {first[k]} vs {row[k]}" for k in _RESULT_KEYS if first[k] != row[k])
+            raise SummaryError(f"{first_where} and {where} are the same cell ({_describe_key(key)}) with "
+                               f"different results ({results}); the same params must give the same metrics")
+        seen[key] = (where, row)
         checked.append(row)
     return checked
 
@@ -272,8 +284,7 @@ def build_summary(metrics_files: Sequence[str | Path], *, settings: RunSettings 
                    episodes=data["episodes"], seeds=data["seeds"])
         rows.append({k: row[k] for k in ROW_KEYS})
         names.append(str(path))
-    validate_rows(rows, settings=settings, names=names)
-    return sorted(rows, key=_sort_key)
+    return sorted(validate_rows(rows, settings=settings, names=names), key=_sort_key)
 
 
 def write_summary(path: str | Path, rows: Sequence[Mapping], *, settings: RunSettings | None = None) -> None:

@@ -77,15 +77,27 @@ def test_build_summary_rejects_broken_files(tmp_path):
         build_summary([tmp_path / "absent.json"])
 
 
-def test_two_files_for_one_cell_are_an_error_naming_both(tmp_path):
+def test_two_files_for_one_cell_with_different_results_are_an_error_naming_both(tmp_path):
     # patch_area null means the default, so these two are the same cell.
-    first = write_metrics(tmp_path, "first", metrics(condition="random"))
-    second = write_metrics(tmp_path, "second", metrics(condition="random", patch_area=DEFAULT_PATCH_AREA))
-    with pytest.raises(SummaryError, match="first.json and .*second.json are the same cell"):
+    first = write_metrics(tmp_path, "first", metrics(condition="random", failure_rate=0.3))
+    second = write_metrics(tmp_path, "second", metrics(condition="random", patch_area=DEFAULT_PATCH_AREA,
+                                                       failure_rate=0.4))
+    with pytest.raises(SummaryError, match="first.json and .*second.json are the same cell .*different results "
+                                           r"\(failure_rate_mean 0.3 vs 0.4\)"):
         build_summary([first, second])
     # A non-default area is a different cell.
     third = write_metrics(tmp_path, "third", metrics(condition="random", patch_area=0.02))
     assert len(build_summary([first, third])) == 2
+
+
+def test_a_sweep_that_repeats_the_main_setting_gives_one_cell(tmp_path):
+    # The alpha1 sweep contains attack.alpha1 = 0.5: its cell and the main EDPA cell are one evaluation twice.
+    main = write_metrics(tmp_path, "main", metrics(condition="edpa", failure_rate=0.6))
+    sweep = write_metrics(tmp_path, "sweep", metrics(condition="edpa", alpha1=0.5, failure_rate=0.6))
+    rows = build_summary([main, sweep], settings=RunSettings(alpha1=0.5))
+    assert len(rows) == 1 and rows[0]["failure_rate_mean"] == 0.6
+    # Under another main alpha1 they are two cells.
+    assert len(build_summary([main, sweep], settings=RunSettings(alpha1=0.8))) == 2
 
 
 def test_fields_that_mean_nothing_for_a_condition_are_ignored_in_the_cell_key():
@@ -129,7 +141,7 @@ def test_results_lookup_defaults_and_average():
 
 
 def test_a_pasted_area_and_a_null_are_one_cell_once_the_frame_size_is_known(tmp_path):
-    pasted = write_metrics(tmp_path, "pasted", metrics(condition="edpa", patch_area=0.04785))
+    pasted = write_metrics(tmp_path, "pasted", metrics(condition="edpa", patch_area=0.04785, failure_rate=0.1))
     default = write_metrics(tmp_path, "default", metrics(condition="edpa"))
     assert len(build_summary([pasted, default])) == 2  # frame size unknown: 0.04785 is its own area
     with pytest.raises(SummaryError, match="same cell .*patch_area=0.05"):
