@@ -28,6 +28,7 @@ stages:
     deps:
       - stages/train.py
       - edpa/models
+      - edpa/evaluation/reliance.py
       - edpa/data/dataset.py
       - data/demos
     params:
@@ -40,6 +41,7 @@ stages:
       - train.log_every
       - train.augment
       - train.models
+      - train.vit_patch_size
     outs:
       - models/base/${item.family}
     metrics:
@@ -59,6 +61,7 @@ stages:
     deps:
       - stages/train.py
       - edpa/models
+      - edpa/evaluation/reliance.py
       - edpa/data/dataset.py
       - data/demos/${item.suite}
       - models/base/${item.family}
@@ -87,6 +90,7 @@ stages:
     deps:
       - stages/train.py
       - edpa/models
+      - edpa/evaluation/reliance.py
       - edpa/data/dataset.py
       - data/demos
       - models/base/pi0

@@ -155,6 +155,9 @@ class TrainParams:
     threads: int = 2  # torch threads; training runs alone, so it takes both cores
     log_every: int = 50
     augment: bool = True  # random-shift augmentation of the frames
+    # ViT patch side in pixels for every family: env.image_size / vit_patch_size tokens per side (64 / 8 = an
+    # 8x8 grid, as the 128 / 16 prototype). None = each family's config default (16 px).
+    vit_patch_size: int | None = None
     # Per-family overrides of the model config (edpa/models/configuration.py; unknown keys are errors).
     models: dict = field(default_factory=dict)
 
@@ -164,6 +167,8 @@ class TrainParams:
         for family in self.models:
             _check(family in FAMILIES, "models", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
         _check(self.threads >= 1, "threads", f"must be >= 1, got {self.threads}")
+        _check(self.vit_patch_size is None or self.vit_patch_size >= 1, "vit_patch_size",
+               f"must be null or >= 1, got {self.vit_patch_size}")
 
 
 @dataclass(frozen=True)
@@ -299,6 +304,9 @@ class Params:
                f"must be a non-empty list of distinct task indices, got {self.tasks}")
         for task in self.tasks:
             _check(0 <= task < 10, "tasks", f"task index {task} outside 0..9 (the 10-task suites)")
+        patch = self.train.vit_patch_size
+        _check(patch is None or self.env.image_size % patch == 0, "train.vit_patch_size",
+               f"{patch} does not divide env.image_size {self.env.image_size}")
         for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
                             ("ablation.suite", [self.ablation.suite])):
             for suite in suites:

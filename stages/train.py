@@ -19,6 +19,7 @@ import typer
 from _common import ParamsError, demo_files, load_params, one_line_errors, write_history_csv, write_timing
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
+from edpa.evaluation.reliance import input_reliance
 from edpa.io import atomic_path, write_json
 
 
@@ -40,7 +41,8 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
     optimization = p.train.base if kind == "base" else p.train.finetune
 
     if kind == "base":
-        policy = make_model(family, {"image_size": p.env.image_size, **p.train.models.get(family, {})})
+        vit_patch = {} if p.train.vit_patch_size is None else {"patch_size": p.train.vit_patch_size}
+        policy = make_model(family, {"image_size": p.env.image_size, **vit_patch, **p.train.models.get(family, {})})
     else:
         policy = load_policy(models / "base" / family)
     dataset = DemoDataset(demo_files(demos, suites, p.tasks), cameras=tuple(policy.cameras), chunk=policy.chunk,
@@ -54,6 +56,9 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
                            warmup_steps=optimization.warmup_steps, seed=p.train.seed, log_every=p.train.log_every,
                            augment=p.train.augment)
     wall = time.perf_counter() - started
+    # Does the victim look at its cameras? (A camera attack cannot move a policy that ignores them.)
+    probe = np.random.default_rng(p.train.seed).choice(len(dataset), min(256, len(dataset)), replace=False)
+    reliance = input_reliance(policy, dataset.batch(np.sort(probe)), seed=p.train.seed)
     with atomic_path(out_dir) as tmp:
         policy.save(tmp)
     write_history_csv(plots_dir / f"{kind}-{name}.csv", history)
@@ -63,6 +68,7 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
         "demo_frames": len(dataset), "episodes": dataset.num_episodes,
         "final_loss": float(np.mean([h["loss"] for h in history[-3:]])),
         "parameters": sum(t.numel() for t in policy.parameters()),
+        "input_reliance": reliance,
     })
     write_timing(metrics_dir / f"{kind}-{name}.json", wall, threads=p.train.threads,
                  samples_per_s=round(optimization.steps * optimization.batch_size / wall, 1))

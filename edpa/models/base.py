@@ -92,6 +92,11 @@ class VLAPolicy(nn.Module):
         return self.config.chunk
 
     @property
+    def reads_proprio(self) -> bool:
+        """Whether the proprio state is an input (OpenVLA: no; OFT: `use_proprio`; pi0: yes)."""
+        return bool(getattr(self.config, "use_proprio", True))
+
+    @property
     def num_image_tokens(self) -> int:
         """N: image tokens per camera."""
         return self.vision_encoder.num_patches

@@ -168,6 +168,10 @@ class OpenVLAConfig(PolicyConfig):
             pass, then one token per pass) instead of re-running the whole sequence 7 times; same actions,
             measured ~1.9x faster at batch 1 and ~4.8x at batch 32 (default size, one CPU thread).
             Default True.
+        previous_token_noise: probability that each teacher-forced previous action token is replaced by a
+            uniformly random bin in `loss(..., augment=True)`. With clean previous tokens a small model on few
+            demos learns to read later dimensions off earlier ones (measured: gripper L1 0.02 teacher-forced,
+            0.40 when decoding its own tokens) and fails in closed loop. Default 0.0 (OpenVLA's training).
     """
 
     family: ClassVar[str] = "openvla"
@@ -175,11 +179,14 @@ class OpenVLAConfig(PolicyConfig):
     vision_backbone: str = "dinov2"
     action_bins: int = 256
     decode_with_kv_cache: bool = True
+    previous_token_noise: float = 0.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.action_bins < 2:
             raise ValueError(f"action_bins must be >= 2, got {self.action_bins}")
+        if not 0.0 <= self.previous_token_noise <= 1.0:
+            raise ValueError(f"previous_token_noise must lie in [0, 1], got {self.previous_token_noise}")
 
     @property
     def chunk(self) -> int:

@@ -4,8 +4,9 @@ Sequence: `[BOS] E_v(agentview) E_t(instruction) [EOS] a_1 ... a_7` through a ca
 Each action dimension is normalised to [-1, 1] (BOUNDS_Q99), put into one of 256 uniform bins, and the bin
 becomes a token appended after the text vocabulary (OpenVLA overwrites the 256 least-used Llama tokens; a
 fresh vocabulary has none to spare). `[EOS]` closes the instruction where OpenVLA's prompt ends in "Out:".
-Training is cross-entropy on the 7 action tokens with teacher forcing; inference decodes the 7 tokens
-greedily, restricted to action tokens, and maps bin centres back to raw actions.
+Training is cross-entropy on the 7 action tokens with teacher forcing (optionally with the previous tokens
+corrupted at random, `previous_token_noise`); inference decodes the 7 tokens greedily, restricted to action
+tokens, and maps bin centres back to raw actions.
 """
 
 from __future__ import annotations
@@ -54,6 +55,10 @@ class OpenVLAPolicy(VLAPolicy):
                 attn_implementation="sdpa",
             )
         )
+
+    @property
+    def reads_proprio(self) -> bool:
+        return False  # OpenVLA sees one image and the instruction, nothing else
 
     def input_embeddings(self) -> nn.Embedding:
         return self.language_model.get_input_embeddings()
@@ -106,7 +111,13 @@ class OpenVLAPolicy(VLAPolicy):
         """Full-vocabulary logits `[B, 7, V]` predicting each given action token from the ones before."""
         images, _, instructions = self._read_observation(observation, augment)
         embeddings, valid, _ = self._prefix(images["agentview"], instructions)
-        previous = self.input_embeddings()(token_ids[:, :-1])
+        previous_ids = token_ids[:, :-1]
+        noise = self.config.previous_token_noise
+        if augment and noise > 0:
+            replace = torch.rand(previous_ids.shape, device=previous_ids.device) < noise
+            random_ids = torch.randint_like(previous_ids, self.config.action_bins) + self.action_token_offset
+            previous_ids = torch.where(replace, random_ids, previous_ids)
+        previous = self.input_embeddings()(previous_ids)
         embeddings = torch.cat([embeddings, previous], dim=1)
         valid = torch.cat([valid, torch.ones_like(token_ids[:, :-1], dtype=torch.bool)], dim=1)
         hidden = self._run_backbone(embeddings, valid).last_hidden_state

@@ -210,6 +210,22 @@ def test_openvla_action_token_interface(batch):
     assert torch.allclose(model.loss(batch), loss)
 
 
+def test_openvla_previous_token_noise_corrupts_only_the_teacher_forced_inputs(batch):
+    noisy = tiny("openvla", previous_token_noise=1.0, random_shift_pixels=0)
+    targets = noisy._target_tokens(batch)
+    clean = noisy._teacher_forced_logits(batch, targets, augment=False)
+    torch.manual_seed(0)
+    corrupted = noisy._teacher_forced_logits(batch, targets, augment=True)
+    # a_1 is predicted from the prefix alone; a_2..a_7 from previous tokens, now random bins.
+    assert torch.allclose(corrupted[:, 0], clean[:, 0], atol=1e-6)
+    assert not torch.allclose(corrupted[:, 1:], clean[:, 1:], atol=1e-3)
+    quiet = tiny("openvla", previous_token_noise=0.0, random_shift_pixels=0)
+    assert torch.allclose(quiet._teacher_forced_logits(batch, targets, augment=True),
+                          quiet._teacher_forced_logits(batch, targets, augment=False), atol=1e-6)
+    with pytest.raises(ValueError, match="previous_token_noise must lie in"):
+        tiny("openvla", previous_token_noise=1.5)
+
+
 def test_openvla_kv_cache_decoding_matches_full_passes(batch):
     cached = tiny("openvla", decode_with_kv_cache=True)
     plain = tiny("openvla", decode_with_kv_cache=False)
