@@ -38,6 +38,7 @@ train:
   threads: 2
   log_every: 50
   augment: true            # +-8 px random shift of the frames
+  vit_patch_size: null     # ViT patch side in px for every family; null = 16 (64 px frame = 4x4 tokens)
   models: {}               # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}
 
 evaluate:

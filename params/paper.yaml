@@ -27,6 +27,7 @@ train:
   threads: 2
   log_every: 100
   augment: true
+  vit_patch_size: null
   models: {}
 
 evaluate:
