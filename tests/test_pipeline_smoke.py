@@ -25,12 +25,13 @@ VENV_BIN = Path(sys.executable).parent
 UPSTREAM = ("collect", "train_base", "finetune")
 
 
-def run(args: list[str], cwd: Path, timeout: int) -> str:
+def run(args: list[str], cwd: Path, timeout: int, stdout_only: bool = False) -> str:
     env = {**os.environ, "PATH": f"{VENV_BIN}{os.pathsep}{os.environ.get('PATH', '')}"}
     proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, f"{' '.join(args)} failed ({proc.returncode}):\n{output[-6000:]}"
-    return output
+    # DVC prints warnings on stderr, after a --json document on stdout.
+    return proc.stdout if stdout_only else output
 
 
 def copy_repository(dest: Path) -> None:
@@ -145,6 +146,6 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     rerun_stages = ran_stages(experiment)
     assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
     assert not [s for s in rerun_stages if s.split("@")[0] in UPSTREAM], f"upstream stages reran: {rerun_stages}"
-    diff = run(["dvc", "metrics", "diff", "--json"], work, 120)
+    diff = run(["dvc", "metrics", "diff", "--json"], work, 120, stdout_only=True)
     changed = json.loads(diff[diff.index("{"):])
     assert any("eval" in path for path in changed), f"dvc metrics diff lists no evaluation metric: {changed}"
