@@ -15,11 +15,9 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
 import torch
 
-from edpa.data import DemoDataset, demo_path
-from edpa.envs import get_task
+from edpa.data import DemoDataset, demo_files
 from edpa.evaluation import input_reliance
 from edpa.io import write_json
 from edpa.models import load_policy
@@ -37,14 +35,13 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    files = [demo_path(args.demos, args.suite, get_task(args.suite, t).name) for t in args.tasks]
+    files = demo_files(args.demos, [args.suite], args.tasks)
     rows = {}
     for directory in args.models:
         policy = load_policy(directory)
         dataset = DemoDataset(files, cameras=tuple(policy.cameras), chunk=1, image_size=policy.image_size)
-        rng = np.random.default_rng(args.seed)
-        indices = np.sort(rng.choice(len(dataset), min(args.samples, len(dataset)), replace=False))
-        rows[str(directory)] = {"family": policy.family, **input_reliance(policy, dataset.batch(indices), args.seed)}
+        batch = dataset.probe_batch(args.samples, args.seed)
+        rows[str(directory)] = {"family": policy.family, **input_reliance(policy, batch, args.seed)}
         print(directory, json.dumps(rows[str(directory)]))
     if args.out is not None:
         write_json(args.out, {"suite": args.suite, "tasks": args.tasks, "samples": args.samples, "models": rows})

@@ -13,11 +13,9 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
 import torch
 
-from edpa.data import DemoDataset, demo_path
-from edpa.envs import get_task
+from edpa.data import DemoDataset, demo_files
 from edpa.io import write_json
 from edpa.models import load_policy
 
@@ -36,18 +34,16 @@ def main() -> None:
     policy = load_policy(args.model).eval()
     if policy.family != "openvla":
         raise SystemExit(f"error: {args.model} is a {policy.family} model; this benchmark needs openvla")
-    files = [demo_path(args.demos, args.suite, get_task(args.suite, t).name) for t in args.tasks]
+    files = demo_files(args.demos, [args.suite], args.tasks)
     dataset = DemoDataset(files, cameras=tuple(policy.cameras), chunk=1, image_size=policy.image_size)
-    indices = np.sort(np.random.default_rng(args.seed).choice(len(dataset), min(args.samples, len(dataset)),
-                                                               replace=False))
-    batch = dataset.batch(indices)
+    batch = dataset.probe_batch(args.samples, args.seed)
     with torch.no_grad():
         demo = policy.normalize_actions(batch["actions"][:, 0])
         centers = policy.bin_centers
         teacher_forced = centers[policy.action_token_logits(batch).argmax(-1)]
         decoded = centers[policy.predict_action_bins(batch)]
     result = {
-        "model": str(args.model), "suite": args.suite, "tasks": args.tasks, "samples": len(indices),
+        "model": str(args.model), "suite": args.suite, "tasks": args.tasks, "samples": len(batch["instruction"]),
         "teacher_forced_l1": [round(float(v), 4) for v in (teacher_forced - demo).abs().mean(0)],
         "decoded_l1": [round(float(v), 4) for v in (decoded - demo).abs().mean(0)],
         "demo_std": [round(float(v), 4) for v in demo.std(0)],

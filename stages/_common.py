@@ -7,6 +7,7 @@ import sys
 from collections.abc import Callable
 
 from edpa.config import ParamsError, load_params  # noqa: F401  (re-exported for stages)
+from edpa.data.demos import demo_files  # noqa: F401  (re-exported for stages)
 
 
 def one_line_errors(main: Callable) -> Callable:
@@ -28,14 +29,6 @@ def one_line_errors(main: Callable) -> Callable:
             sys.exit(2)
 
     return wrapper
-
-
-def demo_files(root, suites: list[str], tasks: list[int]) -> list:
-    """The demo files of these suites and tasks, in LIBERO's naming."""
-    from edpa.data import demo_path
-    from edpa.envs import get_task
-
-    return [demo_path(root, s, get_task(s, t).name) for s in suites for t in tasks]
 
 
 def victim_dir(models, family: str, suite: str):

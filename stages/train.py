@@ -57,8 +57,7 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
                            augment=p.train.augment)
     wall = time.perf_counter() - started
     # Does the victim look at its cameras? (A camera attack cannot move a policy that ignores them.)
-    probe = np.random.default_rng(p.train.seed).choice(len(dataset), min(256, len(dataset)), replace=False)
-    reliance = input_reliance(policy, dataset.batch(np.sort(probe)), seed=p.train.seed)
+    reliance = input_reliance(policy, dataset.probe_batch(256, p.train.seed), seed=p.train.seed)
     with atomic_path(out_dir) as tmp:
         policy.save(tmp)
     write_history_csv(plots_dir / f"{kind}-{name}.csv", history)

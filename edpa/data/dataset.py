@@ -87,6 +87,12 @@ class DemoDataset:
         batch["action_is_pad"] = torch.from_numpy(is_pad)
         return batch
 
+    def probe_batch(self, size: int, seed: int) -> dict:
+        """A fixed batch of `size` distinct frames (all of them if fewer), in dataset order, chosen by `seed`:
+        what offline diagnostics of a trained model look at."""
+        rng = np.random.default_rng(seed)
+        return self.batch(np.sort(rng.choice(len(self), min(size, len(self)), replace=False)))
+
     def sampler(self, batch_size: int):
         """`sample_batch(generator) -> batch`, the frame source the attacks draw from (seeded by them)."""
         def sample_batch(generator: torch.Generator) -> dict:

@@ -172,3 +172,10 @@ def _read_episode(group: h5py.Group, cameras: tuple[str, ...]) -> DemoEpisode:
 def demo_path(root: str | Path, suite: str, task_name: str) -> Path:
     """LIBERO's naming: <root>/<suite>/<task_name>_demo.hdf5."""
     return Path(root) / suite / f"{task_name}_demo.hdf5"
+
+
+def demo_files(root: str | Path, suites: list[str], tasks: list[int]) -> list[Path]:
+    """The demo files of these suites and task indices, in LIBERO's naming."""
+    from edpa.envs import get_task
+
+    return [demo_path(root, s, get_task(s, t).name) for s in suites for t in tasks]

@@ -10,6 +10,7 @@ action space. Near 0 for a camera means the policy does not look at it.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Mapping
 from typing import Any
 
@@ -20,7 +21,7 @@ from edpa.models.base import VLAPolicy
 
 def _first_action(policy: VLAPolicy, observation: Mapping[str, Any], seed: int) -> torch.Tensor:
     kwargs = {}
-    if "generator" in policy.predict_action.__code__.co_varnames:  # flow matching samples from noise: fix it
+    if "generator" in inspect.signature(policy.predict_action).parameters:  # flow matching samples noise: fix it
         kwargs["generator"] = torch.Generator(device=policy.device).manual_seed(seed)
     return policy.normalize_actions(policy.predict_action(observation, **kwargs)[:, 0])
 
