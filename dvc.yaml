@@ -42,6 +42,7 @@ stages:
       - train.augment
       - train.models
       - train.vit_patch_size
+      - train.random_shift_pixels
     outs:
       - models/base/${item.family}
     metrics:

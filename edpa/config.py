@@ -158,6 +158,10 @@ class TrainParams:
     # ViT patch side in pixels for every family: env.image_size / vit_patch_size tokens per side (64 / 8 = an
     # 8x8 grid, as the 128 / 16 prototype). None = each family's config default (16 px).
     vit_patch_size: int | None = None
+    # Largest random shift (pixels) of the augmentation, for every family. The families' default, 8 px, is the
+    # prototype's at 128 px (6% of the frame); at 64 px it is 12.5%, which blurs where objects are.
+    # None = each family's config default.
+    random_shift_pixels: int | None = None
     # Per-family overrides of the model config (edpa/models/configuration.py; unknown keys are errors).
     models: dict = field(default_factory=dict)
 
@@ -169,6 +173,8 @@ class TrainParams:
         _check(self.threads >= 1, "threads", f"must be >= 1, got {self.threads}")
         _check(self.vit_patch_size is None or self.vit_patch_size >= 1, "vit_patch_size",
                f"must be null or >= 1, got {self.vit_patch_size}")
+        _check(self.random_shift_pixels is None or self.random_shift_pixels >= 0, "random_shift_pixels",
+               f"must be null or >= 0, got {self.random_shift_pixels}")
 
 
 @dataclass(frozen=True)
@@ -307,6 +313,9 @@ class Params:
         patch = self.train.vit_patch_size
         _check(patch is None or self.env.image_size % patch == 0, "train.vit_patch_size",
                f"{patch} does not divide env.image_size {self.env.image_size}")
+        shift = self.train.random_shift_pixels
+        _check(shift is None or 2 * shift < self.env.image_size, "train.random_shift_pixels",
+               f"{shift} must be less than half of env.image_size {self.env.image_size}")
         for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
                             ("ablation.suite", [self.ablation.suite])):
             for suite in suites:

@@ -28,6 +28,7 @@ train:
   log_every: 100
   augment: true
   vit_patch_size: null
+  random_shift_pixels: null
   models: {}
 
 evaluate:

@@ -28,6 +28,7 @@ train:
   log_every: 1
   augment: true
   vit_patch_size: null
+  random_shift_pixels: null
   models:
     openvla: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,
               backbone_heads: 2, backbone_kv_heads: 2, backbone_mlp_width: 64, action_bins: 32}

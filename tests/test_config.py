@@ -26,6 +26,8 @@ def test_paper_profile_loads():
         ({"tasks": [0, 0]}, "tasks: must be a non-empty list of distinct"),
         ({"train": {"vit_patch_size": 12}}, "train.vit_patch_size: 12 does not divide env.image_size 64"),
         ({"train": {"vit_patch_size": 0}}, "train.vit_patch_size: must be null or >= 1"),
+        ({"train": {"random_shift_pixels": 32}}, "train.random_shift_pixels: 32 must be less than half of env"),
+        ({"train": {"random_shift_pixels": -1}}, "train.random_shift_pixels: must be null or >= 0"),
     ],
 )
 def test_bad_params_name_the_key(data, message):
