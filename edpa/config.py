@@ -321,6 +321,16 @@ class Params:
             for suite in suites:
                 _check(suite in self.suites, key, f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
 
+    def model_config(self, family: str) -> dict[str, Any]:
+        """The model config overrides a new `family` model is built with: the frame size, the params that apply
+        to every family (ViT patch, augmentation shift) where set, then `train.models[family]`, which wins."""
+        config: dict[str, Any] = {"image_size": self.env.image_size}
+        if self.train.vit_patch_size is not None:
+            config["patch_size"] = self.train.vit_patch_size
+        if self.train.random_shift_pixels is not None:
+            config["random_shift_pixels"] = self.train.random_shift_pixels
+        return {**config, **self.train.models.get(family, {})}
+
 
 def load_params(path: str | Path = "params.yaml") -> Params:
     path = Path(path)

@@ -41,12 +41,7 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
     optimization = p.train.base if kind == "base" else p.train.finetune
 
     if kind == "base":
-        shared = {"image_size": p.env.image_size}
-        if p.train.vit_patch_size is not None:
-            shared["patch_size"] = p.train.vit_patch_size
-        if p.train.random_shift_pixels is not None:
-            shared["random_shift_pixels"] = p.train.random_shift_pixels
-        policy = make_model(family, {**shared, **p.train.models.get(family, {})})
+        policy = make_model(family, p.model_config(family))
     else:
         policy = load_policy(models / "base" / family)
     dataset = DemoDataset(demo_files(demos, suites, p.tasks), cameras=tuple(policy.cameras), chunk=policy.chunk,

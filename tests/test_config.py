@@ -42,3 +42,12 @@ def test_bad_yaml_and_missing_file(tmp_path):
         load_params(bad)
     with pytest.raises(ParamsError, match="params file not found"):
         load_params(tmp_path / "absent.yaml")
+
+
+def test_model_config_applies_shared_train_params_and_lets_family_overrides_win():
+    params = from_dict(Params, {"env": {"image_size": 64}, "train": {
+        "vit_patch_size": 8, "random_shift_pixels": 4, "models": {"openvla": {"random_shift_pixels": 2}}}})
+    assert params.model_config("openvla") == {"image_size": 64, "patch_size": 8, "random_shift_pixels": 2}
+    assert params.model_config("pi0") == {"image_size": 64, "patch_size": 8, "random_shift_pixels": 4}
+    # Unset shared params leave each family's own default in place.
+    assert from_dict(Params, {"env": {"image_size": 64}}).model_config("pi0") == {"image_size": 64}
