@@ -1,0 +1,1 @@
+PYTHONPATH=. .venv/bin/python stages/report.py --params /work/expS/params_defense.yaml --metrics-dir /work/expS/reports/metrics/eval --models /work/expS/models --patches /work/expS/patches --demos /work/spatial/data/demos --out /tmp/rep   # from /work/main; /work/expS/reports/metrics/eval holds exactly the eval metrics of camera-only/, pi0/ and pi0-defense/
