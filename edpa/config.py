@@ -265,6 +265,12 @@ class DefenseParams:
                f"must be encoder or encoder+projector, got {self.trainable!r}")
         for family in self.families:
             _check(family in FAMILIES, "families", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
+            # dvc.yaml's defense stages read models/victims/<family>-<suite> and evaluate uada/upa patches, which
+            # only openvla has (pi0's one victim is pi0-all; uada/upa run on openvla only). Fail here, clearly,
+            # rather than with a missing-dependency error from DVC.
+            _check(family == "openvla", "families",
+                   f"{family!r}: the pipeline's defense stages are wired for openvla only so far; defend other "
+                   f"families with `python stages/defend.py {family} <suite>` (README: defense on pi0)")
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,7 @@ def test_paper_profile_loads():
         ({"train": {"vit_patch_size": 0}}, "train.vit_patch_size: must be null or >= 1"),
         ({"train": {"random_shift_pixels": 32}}, "train.random_shift_pixels: 32 must be less than half of env"),
         ({"train": {"random_shift_pixels": -1}}, "train.random_shift_pixels: must be null or >= 0"),
+        ({"defense": {"families": ["pi0"]}}, "defense.families: 'pi0': the pipeline's defense stages are wired"),
     ],
 )
 def test_bad_params_name_the_key(data, message):
