@@ -1,0 +1,13 @@
+set -e
+cd /work/main
+P=/work/expS/params_pi0.yaml; M=/work/expS/models_oftp; R=/work/expS/reports_oftp; PA=/work/expS/patches_oftp
+export PYTHONPATH=/work/main
+S=stages; fam=openvla_oft
+/usr/bin/time -f "%e s base $fam" .venv/bin/python $S/train.py base $fam --params $P --demos /work/spatial/data/demos --models $M --metrics-dir $R/metrics/train --plots-dir $R/plots/train
+/usr/bin/time -f "%e s finetune $fam" .venv/bin/python $S/train.py finetune $fam spatial --params $P --demos /work/spatial/data/demos --models $M --metrics-dir $R/metrics/train --plots-dir $R/plots/train
+/usr/bin/time -f "%e s eval $fam" .venv/bin/python $S/evaluate.py $fam spatial --condition clean --params $P --models $M --metrics-dir $R/metrics/eval --episodes-dir $R/eval
+/usr/bin/time -f "%e s attack $fam" .venv/bin/python $S/attack.py $fam spatial --name edpa-$fam-spatial --params $P --demos /work/spatial/data/demos --models $M --patches $PA --plots-dir $R/plots/attack --metrics-dir $R/metrics/attack
+.venv/bin/python $S/baseline.py random spatial --family $fam --name random-$fam-spatial --params $P --demos /work/spatial/data/demos --models $M --patches $PA --metrics-dir $R/metrics/attack
+for m in edpa random; do
+/usr/bin/time -f "%e s eval $fam $m" .venv/bin/python $S/evaluate.py $fam spatial --condition $m --patch $PA/$m-$fam-spatial.safetensors --name $fam-spatial-$m --params $P --models $M --metrics-dir $R/metrics/eval --episodes-dir $R/eval
+done
