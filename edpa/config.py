@@ -320,7 +320,7 @@ class Params:
         _check(patch is None or self.env.image_size % patch == 0, "train.vit_patch_size",
                f"{patch} does not divide env.image_size {self.env.image_size}")
         shift = self.train.random_shift_pixels
-        _check(shift is None or 2 * shift < self.env.image_size, "train.random_shift_pixels",
+        _check(shift is None or shift < self.env.image_size // 2, "train.random_shift_pixels",
                f"{shift} must be less than half of env.image_size {self.env.image_size}")
         for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
                             ("ablation.suite", [self.ablation.suite])):
