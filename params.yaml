@@ -42,7 +42,7 @@ train:
   random_shift_pixels: 4   # largest shift in px, every family (null = 8, the families' 128 px default); at 64 px,
                            # 8 px (12.5% of the frame) left a camera-only openvla_oft at 0/15, 4 px gave 6/15;
                            # pi0's EDPA failure 43% -> 97% (random 27% -> 43%); but the proprio-fed openvla_oft
-                           # 13/15 -> 2/30 clean (reports/runs/2026-12-13-random-shift/)
+                           # 13/15 -> 1/15 clean (reports/runs/2026-12-13-random-shift/)
   models: {}               # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}
 
 evaluate:
