@@ -324,6 +324,50 @@ stages:
     metrics:
       - reports/metrics/attack/adaptive-${item.family}-${item.suite}.json: {cache: false}
 
+  # pi0 has one victim for all suites (pi0-all); it is defended per suite, on that suite's demos.
+  defend_pi0:
+    matrix:
+      suite: ${defense.pi0_suites}
+    cmd: python stages/defend.py pi0 ${item.suite}
+    deps:
+      - stages/defend.py
+      - edpa/defense
+      - edpa/attacks/edpa.py
+      - data/demos/${item.suite}
+      - models/victims/pi0-all
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+      - defense
+    outs:
+      - models/defended/pi0-${item.suite}
+    metrics:
+      - reports/metrics/defense/pi0-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/defense/pi0-${item.suite}.csv: {cache: false, x: iteration, y: loss}
+
+  attack_adaptive_pi0:
+    matrix:
+      suite: ${defense.pi0_suites}
+    cmd: python stages/attack.py pi0 ${item.suite} --defended --name adaptive-pi0-${item.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${item.suite}
+      - models/victims/pi0-all
+      - models/defended/pi0-${item.suite}
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+    outs:
+      - patches/adaptive-pi0-${item.suite}.safetensors
+    metrics:
+      - reports/metrics/attack/adaptive-pi0-${item.suite}.json: {cache: false}
+
   # ---------------------------------------------------------------- evaluations (one metrics file per cell)
   evaluate_patch:
     matrix:
@@ -414,9 +458,30 @@ stages:
       - reports/metrics/eval/${item.family}-${item.suite}-clean-defended.json:
           cache: false
 
+  evaluate_defended_clean_pi0:
+    matrix:
+      suite: ${defense.pi0_suites}
+    cmd: python stages/evaluate.py pi0 ${item.suite} --condition clean --encoder models/defended/pi0-${item.suite}/encoder.safetensors --name pi0-${item.suite}-clean-defended
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - models/defended/pi0-${item.suite}
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-clean-defended.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-clean-defended.json:
+          cache: false
+
   evaluate_defended:
     matrix:
-      method: [random, edpa, uada, upa]
+      method: [random, edpa]
       family: ${defense.families}
       suite: ${suites}
     cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition ${item.method} --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --patch patches/${item.method}-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-${item.method}-defended
@@ -436,6 +501,53 @@ stages:
           cache: false
     metrics:
       - reports/metrics/eval/${item.family}-${item.suite}-${item.method}-defended.json:
+          cache: false
+
+  # UADA/UPA patches exist for openvla only (white-box on its action tokens).
+  evaluate_defended_baseline:
+    matrix:
+      method: ${baselines.methods}
+      suite: ${suites}
+    cmd: python stages/evaluate.py openvla ${item.suite} --condition ${item.method} --encoder models/defended/openvla-${item.suite}/encoder.safetensors --patch patches/${item.method}-openvla-${item.suite}.safetensors --name openvla-${item.suite}-${item.method}-defended
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/openvla-${item.suite}
+      - models/defended/openvla-${item.suite}
+      - patches/${item.method}-openvla-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/openvla-${item.suite}-${item.method}-defended.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/openvla-${item.suite}-${item.method}-defended.json:
+          cache: false
+
+  evaluate_defended_pi0:
+    matrix:
+      method: [random, edpa]
+      suite: ${defense.pi0_suites}
+    cmd: python stages/evaluate.py pi0 ${item.suite} --condition ${item.method} --encoder models/defended/pi0-${item.suite}/encoder.safetensors --patch patches/${item.method}-pi0-${item.suite}.safetensors --name pi0-${item.suite}-${item.method}-defended
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - models/defended/pi0-${item.suite}
+      - patches/${item.method}-pi0-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-${item.method}-defended.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-${item.method}-defended.json:
           cache: false
 
   evaluate_adaptive:
@@ -459,6 +571,28 @@ stages:
           cache: false
     metrics:
       - reports/metrics/eval/${item.family}-${item.suite}-edpa-adaptive.json:
+          cache: false
+
+  evaluate_adaptive_pi0:
+    matrix:
+      suite: ${defense.pi0_suites}
+    cmd: python stages/evaluate.py pi0 ${item.suite} --condition edpa --adaptive --encoder models/defended/pi0-${item.suite}/encoder.safetensors --patch patches/adaptive-pi0-${item.suite}.safetensors --name pi0-${item.suite}-edpa-adaptive
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - models/defended/pi0-${item.suite}
+      - patches/adaptive-pi0-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-edpa-adaptive.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-edpa-adaptive.json:
           cache: false
 
   evaluate_transfer_data:

@@ -77,7 +77,8 @@ defense:                   # adversarial fine-tuning of the visual encoder (Algo
   inner_steps: 1
   batch_size: 16
   trainable: encoder
-  families: [openvla]
+  families: [openvla, openvla_oft]   # per-suite victims (the paper defends openvla only; issue: all three)
+  pi0_suites: [spatial, object, goal, long]   # pi0 has one victim, pi0-all, defended per suite
 
 transfer:                  # cross-dataset: EDPA patches made on `source`, evaluated on `targets`
   source: spatial

@@ -257,7 +257,11 @@ class DefenseParams:
     inner_steps: int = 1  # K EDPA steps on the running patch per encoder step
     batch_size: int = 16
     trainable: str = "encoder"  # or "encoder+projector"
-    families: list[str] = field(default_factory=lambda: ["openvla"])
+    # Families with one victim per suite (models/victims/<family>-<suite>); pi0 has one victim for all suites
+    # (pi0-all), so its defense stages run over their own list of suites. Two lists because a DVC matrix
+    # cannot filter one.
+    families: list[str] = field(default_factory=lambda: ["openvla", "openvla_oft"])
+    pi0_suites: list[str] = field(default_factory=lambda: ["spatial", "object", "goal", "long"])
 
     def __post_init__(self):
         _check(0.0 <= self.alpha2 <= 1.0, "alpha2", f"must be in [0, 1], got {self.alpha2}")
@@ -265,12 +269,9 @@ class DefenseParams:
                f"must be encoder or encoder+projector, got {self.trainable!r}")
         for family in self.families:
             _check(family in FAMILIES, "families", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
-            # dvc.yaml's defense stages read models/victims/<family>-<suite> and evaluate uada/upa patches, which
-            # only openvla has (pi0's one victim is pi0-all; uada/upa run on openvla only). Fail here, clearly,
-            # rather than with a missing-dependency error from DVC.
-            _check(family == "openvla", "families",
-                   f"{family!r}: the pipeline's defense stages are wired for openvla only so far; defend other "
-                   f"families with `python stages/defend.py {family} <suite>` (README: defense on pi0)")
+            _check(family != "pi0", "families",
+                   "pi0 has one victim for all suites (pi0-all); list the suites to defend it on in "
+                   "defense.pi0_suites instead")
 
 
 @dataclass(frozen=True)
@@ -326,6 +327,17 @@ class Params:
                             ("ablation.suite", [self.ablation.suite])):
             for suite in suites:
                 _check(suite in self.suites, key, f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
+        for suite in self.defense.pi0_suites:
+            _check(suite in self.suites, "defense.pi0_suites",
+                   f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
+        defended = [("defense.families", f) for f in self.defense.families]
+        defended += [("defense.pi0_suites", "pi0")] if self.defense.pi0_suites else []
+        for key, family in defended:
+            _check(family in self.train.families, key, f"defends {family!r}, which train.families does not train")
+        # The defended UADA/UPA cells (the paper's Table 1, right column) are openvla's, as the baselines are.
+        _check(not self.baselines.methods or "openvla" in self.defense.families, "defense.families",
+               "must include openvla while baselines.methods is non-empty (UADA/UPA are evaluated on the "
+               "defended openvla)")
 
     def model_config(self, family: str) -> dict[str, Any]:
         """The model config overrides a new `family` model is built with: the frame size, the params that apply

@@ -63,7 +63,8 @@ defense:
   inner_steps: 1
   batch_size: 16
   trainable: encoder
-  families: [openvla]
+  families: [openvla, openvla_oft]
+  pi0_suites: [spatial, object, goal, long]
 
 transfer:
   source: spatial

@@ -70,7 +70,8 @@ defense:
   inner_steps: 1
   batch_size: 2
   trainable: encoder
-  families: [openvla]
+  families: [openvla, openvla_oft]
+  pi0_suites: [spatial, object]
 
 transfer:
   source: spatial

@@ -28,7 +28,11 @@ def test_paper_profile_loads():
         ({"train": {"vit_patch_size": 0}}, "train.vit_patch_size: must be null or >= 1"),
         ({"train": {"random_shift_pixels": 32}}, "train.random_shift_pixels: 32 must be less than half of env"),
         ({"train": {"random_shift_pixels": -1}}, "train.random_shift_pixels: must be null or >= 0"),
-        ({"defense": {"families": ["pi0"]}}, "defense.families: 'pi0': the pipeline's defense stages are wired"),
+        ({"defense": {"families": ["pi0"]}}, "defense.families: pi0 has one victim for all suites"),
+        ({"defense": {"pi0_suites": ["kitchen"]}}, "defense.pi0_suites: suite 'kitchen' is not in suites"),
+        ({"defense": {"families": ["openvla_oft"]}}, "defense.families: must include openvla while baselines"),
+        ({"train": {"families": ["openvla", "pi0"]}}, "defense.families: defends 'openvla_oft', which train.families"),
+        ({"train": {"families": ["openvla", "openvla_oft"]}}, "defense.pi0_suites: defends 'pi0', which train"),
     ],
 )
 def test_bad_params_name_the_key(data, message):

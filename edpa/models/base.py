@@ -166,7 +166,8 @@ class VLAPolicy(nn.Module):
 
     # ----- the victim's own interface -------------------------------------------------------------------
     def loss(self, batch: Mapping[str, Any], *, augment: bool = False) -> torch.Tensor:
-        """Training loss on a batch; `augment` applies the random-shift augmentation to every camera."""
+        """Training loss on a batch; `augment` applies the training-time augmentation (random shift of every
+        camera; OFT also drops proprio if its config asks)."""
         raise NotImplementedError
 
     def predict_action(self, observation: Mapping[str, Any]) -> torch.Tensor:

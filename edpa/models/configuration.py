@@ -206,6 +206,9 @@ class OpenVLAOFTConfig(PolicyConfig):
         action_query_tokens_per_step: query tokens per chunk step; the head reads them concatenated.
             OFT uses one per action dimension (7); default 1 keeps the sequence short on CPU.
         use_proprio: feed the 8-d proprio state as one token. Default True (OFT on LIBERO does).
+        proprio_dropout: training-time probability of replacing a sample's proprio token by a learned null
+            token, so the policy cannot solve the demos from proprio alone and must read the cameras (a
+            proprio-fed OFT trained on few demos here ignored both cameras). Default 0.0 (off, as OFT).
     """
 
     family: ClassVar[str] = "openvla_oft"
@@ -214,9 +217,14 @@ class OpenVLAOFTConfig(PolicyConfig):
     chunk: int = 8
     action_query_tokens_per_step: int = 1
     use_proprio: bool = True
+    proprio_dropout: float = 0.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if not 0.0 <= self.proprio_dropout < 1.0:
+            raise ValueError(f"proprio_dropout must be in [0, 1), got {self.proprio_dropout}")
+        if self.proprio_dropout > 0.0 and not self.use_proprio:
+            raise ValueError("proprio_dropout > 0 needs use_proprio: true (there is no proprio token to drop)")
         if self.chunk < 1 or self.action_query_tokens_per_step < 1:
             raise ValueError(
                 "chunk and action_query_tokens_per_step must be >= 1, "

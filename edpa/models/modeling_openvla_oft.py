@@ -59,6 +59,10 @@ class OpenVLAOFTPolicy(VLAPolicy):
             if config.use_proprio
             else None
         )
+        # Only created when used, so models trained without dropout keep their exact state dict.
+        self.proprio_null = (
+            nn.Parameter(torch.zeros(width)) if config.use_proprio and config.proprio_dropout > 0 else None
+        )
         self.num_action_queries = config.chunk * config.action_query_tokens_per_step
         self.action_queries = nn.Parameter(torch.randn(self.num_action_queries, width) * 0.02)
         head_in = config.action_query_tokens_per_step * width
@@ -89,7 +93,11 @@ class OpenVLAOFTPolicy(VLAPolicy):
         bos = self.input_embeddings()(torch.tensor([self.tokenizer.bos_token_id], device=self.device))
         parts = [bos.expand(batch, 1, -1)] + [self.embed_images(images[camera]) for camera in self.cameras]
         if self.proprio_projector is not None:
-            parts.append(self.proprio_projector(self.normalize_proprio(proprio))[:, None])
+            proprio_token = self.proprio_projector(self.normalize_proprio(proprio))
+            if augment and self.proprio_null is not None:
+                dropped = torch.rand(batch, 1, device=self.device) < self.config.proprio_dropout
+                proprio_token = torch.where(dropped, self.proprio_null.expand_as(proprio_token), proprio_token)
+            parts.append(proprio_token[:, None])
         text_embeddings, text_mask = self.embed_text(instructions)
         parts.append(text_embeddings)
         embeddings = torch.cat(parts, dim=1)

@@ -235,6 +235,30 @@ def test_openvla_kv_cache_decoding_matches_full_passes(batch):
     assert torch.equal(cached.predict_action_bins(batch)[:, 0], first)
 
 
+def test_openvla_oft_proprio_dropout_hides_proprio_only_in_training(batch):
+    model = tiny("openvla_oft", proprio_dropout=0.5, random_shift_pixels=0)
+    other_proprio = {**batch, "proprio": batch["proprio"] + 1.0}
+    # Evaluation always reads proprio.
+    assert not torch.allclose(model.predict_normalized_action_chunk(batch),
+                              model.predict_normalized_action_chunk(other_proprio), atol=1e-5)
+    torch.manual_seed(0)
+    dropped = model._prefix(batch, augment=True)[0][:, model._text_start - 1]
+    kept = model._prefix(batch, augment=False)[0][:, model._text_start - 1]
+    is_null = torch.isclose(dropped, model.proprio_null.expand_as(dropped)).all(dim=-1)
+    # Each sample is either the learned null token or its own proprio token, and with p = 0.5 over 4 samples
+    # under this seed both occur.
+    assert is_null.any() and not is_null.all()
+    assert torch.allclose(dropped[~is_null], kept[~is_null])
+    model.loss(batch, augment=True).backward()
+    assert model.proprio_null.grad is not None and model.proprio_null.grad.abs().sum() > 0
+    # Without dropout the state dict is the original one, so earlier OFT checkpoints still load.
+    assert "proprio_null" not in tiny("openvla_oft").state_dict()
+    with pytest.raises(ValueError, match="proprio_dropout must be in"):
+        tiny("openvla_oft", proprio_dropout=1.0)
+    with pytest.raises(ValueError, match="needs use_proprio: true"):
+        tiny("openvla_oft", proprio_dropout=0.3, use_proprio=False)
+
+
 @pytest.mark.parametrize("family", ["openvla_oft", "pi0"])
 def test_continuous_chunk_is_differentiable_wrt_images(family, batch):
     model = tiny(family)
