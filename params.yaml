@@ -43,7 +43,11 @@ train:
                            # 8 px (12.5% of the frame) left a camera-only openvla_oft at 0/15, 4 px gave 6/15;
                            # pi0's EDPA failure 43% -> 97% (random 27% -> 43%); but the proprio-fed openvla_oft
                            # 13/15 -> 1/15 clean (reports/runs/2026-12-13-random-shift/)
-  models: {}               # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}
+  models:                  # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}
+    # Without it openvla_oft replays the demos from proprio and ignores both cameras (2/30 clean, reliance
+    # 0.005 / 0.015); with it 15/30, reliance 0.05 / 0.08, EDPA 76.7% vs random 46.7% (reports/runs/
+    # 2026-12-13-random-shift/openvla_oft-proprio-dropout/). A deviation from OFT, which has no such dropout.
+    openvla_oft: {proprio_dropout: 0.5}
 
 evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i
