@@ -102,6 +102,11 @@ def _rise_if_low(ctx: SkillContext, next_waypoint: np.ndarray, exclude: tuple[st
     needed = max(top + FINGERTIP_BELOW_EEF + 0.02 + hanging, next_waypoint[2])
     if here[2] < needed - 0.01:
         yield from ctx.move([here[0], here[1], needed], pos_tol=0.015, max_steps=30)
+    if next_waypoint[2] < needed - 0.01:
+        # A straight line down to a lower waypoint cuts through what lies in between (leaving a basket,
+        # open fingers hooked its wall and dragged it along): cross over at the safe height first.
+        yield from ctx.move([next_waypoint[0], next_waypoint[1], max(needed, ctx.eef_pos()[2])],
+                            pos_tol=0.015, max_steps=60)
 
 
 def carry_and_release(

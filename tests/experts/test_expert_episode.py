@@ -14,6 +14,7 @@ from edpa.envs import LiberoEnv
     ("goal", 0),  # "open the middle drawer of the cabinet" (horizontal pinch of the handle bar)
     ("goal", 7),  # "turn on the stove" (pinch the knob, turn the wrist about its pivot)
     ("long", 2),  # "turn on the stove and put the moka pot on it" (knob, then a handle grasp)
+    ("long", 1),  # two boxes into one basket: leaving the basket must not hook and drag its wall
 ])
 def test_expert_solves_a_task_from_a_fixed_init_state(suite, task):
     env = LiberoEnv((suite, task), cameras=())
