@@ -32,9 +32,11 @@ def robot_base_xy(ctx: SkillContext) -> np.ndarray:
 
 
 def table_height(ctx: SkillContext) -> float:
-    """Height of the working surface (table top or floor): the lowest resting object's bottom."""
+    """Height of the working surface (table top or floor): the median object's bottom. Not the lowest: in some
+    libero_10 init states a box lies on the floor beside the table, which capped the carry height below the
+    basket's walls (the carried can then pushed the basket away)."""
     bottoms = [ctx.scene.object_extent(n).lower[2] for n in ctx.scene.env.objects_dict]
-    return float(min(bottoms)) if bottoms else float(ctx.robot_base_pos()[2])
+    return float(np.median(bottoms)) if bottoms else float(ctx.robot_base_pos()[2])
 
 
 def _points_near_segment(points: np.ndarray, start_xy, end_xy, radius: float) -> np.ndarray:

@@ -9,16 +9,17 @@ from edpa.envs import LiberoEnv
 
 @pytest.mark.slow
 @pytest.mark.timeout(600)
-@pytest.mark.parametrize("suite, task", [
-    ("spatial", 0),  # pick-and-place onto a plate (bowl rim pinch)
-    ("goal", 0),  # "open the middle drawer of the cabinet" (horizontal pinch of the handle bar)
-    ("goal", 7),  # "turn on the stove" (pinch the knob, turn the wrist about its pivot)
-    ("long", 2),  # "turn on the stove and put the moka pot on it" (knob, then a handle grasp)
-    ("long", 1),  # two boxes into one basket: leaving the basket must not hook and drag its wall
+@pytest.mark.parametrize("suite, task, init", [
+    ("spatial", 0, 0),  # pick-and-place onto a plate (bowl rim pinch)
+    ("goal", 0, 0),  # "open the middle drawer of the cabinet" (horizontal pinch of the handle bar)
+    ("goal", 7, 0),  # "turn on the stove" (pinch the knob, turn the wrist about its pivot)
+    ("long", 2, 0),  # "turn on the stove and put the moka pot on it" (knob, then a handle grasp)
+    ("long", 1, 0),  # two boxes into one basket: leaving the basket must not hook and drag its wall
+    ("long", 0, 2),  # a box on the floor beside the table must not lower the carry height under the basket rim
 ])
-def test_expert_solves_a_task_from_a_fixed_init_state(suite, task):
+def test_expert_solves_a_task_from_a_fixed_init_state(suite, task, init):
     env = LiberoEnv((suite, task), cameras=())
-    result = run_expert(env, rng=np.random.default_rng(0), init_state_index=0)
+    result = run_expert(env, rng=np.random.default_rng(0), init_state_index=init)
     assert result.success, result.reason
     assert env.raw.check_success()
     assert 0 < result.steps <= env.max_steps
