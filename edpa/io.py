@@ -38,6 +38,24 @@ def write_json(path: str | Path, data) -> None:
         tmp.write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
 
 
+def write_safetensors(path: str | Path, tensors: dict, metadata: dict[str, str] | None = None) -> None:
+    """Write tensors (and str -> str metadata) to a safetensors file, atomically and byte-for-byte
+    reproducibly. safetensors itself writes the metadata in a per-process random order (a Rust HashMap),
+    so equal inputs gave files with different hashes and DVC re-ran everything downstream of them."""
+    from safetensors.torch import save
+
+    data = save(tensors, metadata=metadata)
+    length = int.from_bytes(data[:8], "little")
+    header = json.loads(data[8:8 + length])
+    if "__metadata__" in header:
+        header["__metadata__"] = dict(sorted(header["__metadata__"].items()))
+    ordered = json.dumps(header, separators=(",", ":"), ensure_ascii=False).encode()
+    # Same entries, so never longer; pad with spaces as safetensors pads its header to 8 bytes.
+    assert len(ordered) <= length, "reordering the safetensors header changed its length"
+    with atomic_path(path) as tmp:
+        Path(tmp).write_bytes(data[:8] + ordered.ljust(length, b" ") + data[8 + length:])
+
+
 def safetensors_problem(path: str | os.PathLike) -> str | None:
     """None if the file starts like safetensors (u64 header length, then a JSON object), else why not.
 

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import torch
 
-from edpa.io import atomic_path, read_safetensors, safetensors_problem  # noqa: F401  (safetensors_problem re-exported)
+from edpa.io import atomic_path, read_safetensors, safetensors_problem, write_safetensors  # noqa: F401  (safetensors_problem re-exported)
 
 __all__ = [
     "DEFAULT_AREA_FRACTION",
@@ -259,7 +259,6 @@ def save_patches(
         The paths written, the safetensors file first.
     """
     from PIL import Image
-    from safetensors.torch import save_file
 
     path = Path(path)
     if not patches:
@@ -277,8 +276,7 @@ def save_patches(
             raise PatchFileError(str(error)) from None
         tensors[camera] = patch.detach().to("cpu", torch.float32).contiguous().clone()
 
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=metadata)
+    write_safetensors(path, tensors, metadata)
     written = [path]
     if png:
         for camera, patch in tensors.items():

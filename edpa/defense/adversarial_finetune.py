@@ -38,7 +38,7 @@ from edpa.attacks.patch import (
     patch_side,
     random_top_left,
 )
-from edpa.io import atomic_path
+from edpa.io import write_safetensors
 
 __all__ = [
     "TRAINABLE",
@@ -337,7 +337,6 @@ def adversarial_finetune(model, sample_batch, cameras: Sequence[str] | None = No
 def save_encoder(path: str | os.PathLike, state_dict: Mapping[str, torch.Tensor],
                  metadata: Mapping[str, str] | None = None) -> Path:
     """Write encoder weights to a safetensors file atomically (tensors copied, so tied weights are fine)."""
-    from safetensors.torch import save_file
 
     path = Path(path)
     metadata = dict(metadata or {})
@@ -352,8 +351,7 @@ def save_encoder(path: str | os.PathLike, state_dict: Mapping[str, torch.Tensor]
         tensors[key] = value.detach().cpu().contiguous().clone()
     if not tensors:
         raise EncoderFileError("empty state_dict")
-    with atomic_path(path) as tmp:
-        save_file(tensors, str(tmp), metadata=metadata)
+    write_safetensors(path, tensors, metadata)
     return path
 
 
