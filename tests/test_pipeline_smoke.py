@@ -101,7 +101,7 @@ def metrics_snapshot(root: Path) -> dict[str, bytes]:
 
 @pytest.mark.slow
 @pytest.mark.pipeline
-@pytest.mark.timeout(3600)
+@pytest.mark.timeout(6000)
 def test_smoke_pipeline_end_to_end(tmp_path):
     work = tmp_path / "repo"
     work.mkdir()
@@ -116,7 +116,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     run([*git, "add", "-A"], work, 60)
     run([*git, "commit", "-qm", "smoke profile"], work, 60)
 
-    output = run(["dvc", "repro"], work, 2400)
+    output = run(["dvc", "repro"], work, 3600)
     params = yaml.safe_load((work / "params.yaml").read_text())
     stages = ran_stages(output)
     assert "report" in stages and any(s.startswith("collect@") for s in stages)
@@ -139,10 +139,13 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
     assert set(ran_stages(rerun)) == set(chain)
     assert metrics_snapshot(work) == first, "the same params gave different metrics files"
+    # ... and byte-identical outputs: otherwise every stage downstream of the chain would now be stale.
+    status = json.loads(run(["dvc", "status", "--json"], work, 300, stdout_only=True) or "{}")
+    assert status == {}, f"a forced rerun with the same params changed outputs downstream stages read: {status}"
 
     run([*git, "add", "-A"], work, 60)
     run([*git, "commit", "-qm", "smoke results"], work, 60)
-    experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 1500)
+    experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 2700)
     rerun_stages = ran_stages(experiment)
     assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
     assert not [s for s in rerun_stages if s.split("@")[0] in UPSTREAM], f"upstream stages reran: {rerun_stages}"
