@@ -51,7 +51,8 @@ def write_safetensors(path: str | Path, tensors: dict, metadata: dict[str, str] 
         header["__metadata__"] = dict(sorted(header["__metadata__"].items()))
     ordered = json.dumps(header, separators=(",", ":"), ensure_ascii=False).encode()
     # Same entries, so never longer; pad with spaces as safetensors pads its header to 8 bytes.
-    assert len(ordered) <= length, "reordering the safetensors header changed its length"
+    if len(ordered) > length:
+        raise RuntimeError(f"{path}: reordering the safetensors header made it longer ({len(ordered)} > {length})")
     with atomic_path(path) as tmp:
         Path(tmp).write_bytes(data[:8] + ordered.ljust(length, b" ") + data[8 + length:])
 

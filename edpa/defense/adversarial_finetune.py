@@ -337,7 +337,6 @@ def adversarial_finetune(model, sample_batch, cameras: Sequence[str] | None = No
 def save_encoder(path: str | os.PathLike, state_dict: Mapping[str, torch.Tensor],
                  metadata: Mapping[str, str] | None = None) -> Path:
     """Write encoder weights to a safetensors file atomically (tensors copied, so tied weights are fine)."""
-
     path = Path(path)
     metadata = dict(metadata or {})
     if not all(isinstance(k, str) and isinstance(v, str) for k, v in metadata.items()):
