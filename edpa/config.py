@@ -324,12 +324,10 @@ class Params:
         _check(shift is None or shift < self.env.image_size // 2, "train.random_shift_pixels",
                f"{shift} must be less than half of env.image_size {self.env.image_size}")
         for key, suites in (("transfer.source", [self.transfer.source]), ("transfer.targets", self.transfer.targets),
-                            ("ablation.suite", [self.ablation.suite])):
+                            ("ablation.suite", [self.ablation.suite]),
+                            ("defense.pi0_suites", self.defense.pi0_suites)):
             for suite in suites:
                 _check(suite in self.suites, key, f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
-        for suite in self.defense.pi0_suites:
-            _check(suite in self.suites, "defense.pi0_suites",
-                   f"suite {suite!r} is not in suites ({', '.join(self.suites)})")
         defended = [("defense.families", f) for f in self.defense.families]
         defended += [("defense.pi0_suites", "pi0")] if self.defense.pi0_suites else []
         for key, family in defended:

@@ -54,7 +54,7 @@ def write_safetensors(path: str | Path, tensors: dict, metadata: dict[str, str] 
     if len(ordered) > length:
         raise RuntimeError(f"{path}: reordering the safetensors header made it longer ({len(ordered)} > {length})")
     with atomic_path(path) as tmp:
-        Path(tmp).write_bytes(data[:8] + ordered.ljust(length, b" ") + data[8 + length:])
+        tmp.write_bytes(data[:8] + ordered.ljust(length, b" ") + data[8 + length:])
 
 
 def safetensors_problem(path: str | os.PathLike) -> str | None:
