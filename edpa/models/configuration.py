@@ -172,6 +172,10 @@ class OpenVLAConfig(PolicyConfig):
             uniformly random bin in `loss(..., augment=True)`. With clean previous tokens a small model on few
             demos learns to read later dimensions off earlier ones (measured: gripper L1 0.02 teacher-forced,
             0.40 when decoding its own tokens) and fails in closed loop. Default 0.0 (OpenVLA's training).
+        wrist_camera: also feed the wrist image (its tokens follow the agent-view tokens, same encoder), a
+            deviation from OpenVLA, which sees the third-person view only. From one 64 px agent view a small
+            model cannot tell how high the gripper is above the object and closes it early (measured
+            session 6, README "Victims"). Default False (OpenVLA's design).
     """
 
     family: ClassVar[str] = "openvla"
@@ -180,6 +184,7 @@ class OpenVLAConfig(PolicyConfig):
     action_bins: int = 256
     decode_with_kv_cache: bool = True
     previous_token_noise: float = 0.0
+    wrist_camera: bool = False
 
     def __post_init__(self) -> None:
         super().__post_init__()

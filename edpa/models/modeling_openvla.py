@@ -1,6 +1,7 @@
 """OpenVLA (Kim et al., 2024, arXiv:2406.09246) at CPU scale.
 
-Sequence: `[BOS] E_v(agentview) E_t(instruction) [EOS] a_1 ... a_7` through a causal `LlamaForCausalLM`.
+Sequence: `[BOS] E_v(agentview) E_t(instruction) [EOS] a_1 ... a_7` through a causal `LlamaForCausalLM`
+(`wrist_camera: true` inserts E_v(wrist) after the agent view, a documented deviation from OpenVLA).
 Each action dimension is normalised to [-1, 1] (BOUNDS_Q99), put into one of 256 uniform bins, and the bin
 becomes a token appended after the text vocabulary (OpenVLA overwrites the 256 least-used Llama tokens; a
 fresh vocabulary has none to spare). `[EOS]` closes the instruction where OpenVLA's prompt ends in "Out:".
@@ -30,7 +31,6 @@ class OpenVLAPolicy(VLAPolicy):
 
     family = "openvla"
     config_class = OpenVLAConfig
-    cameras = ("agentview",)
 
     def __init__(
         self, config: OpenVLAConfig | None = None, tokenizer: PreTrainedTokenizerFast | None = None
@@ -57,6 +57,10 @@ class OpenVLAPolicy(VLAPolicy):
         )
 
     @property
+    def cameras(self) -> tuple[str, ...]:  # type: ignore[override]
+        return ("agentview", "wrist") if self.config.wrist_camera else ("agentview",)
+
+    @property
     def reads_proprio(self) -> bool:
         return False  # OpenVLA sees one image and the instruction, nothing else
 
@@ -79,10 +83,10 @@ class OpenVLAPolicy(VLAPolicy):
 
     # ----- sequence -------------------------------------------------------------------------------------
     def _prefix(
-        self, image: torch.Tensor, instructions: Sequence[str]
+        self, images: Mapping[str, torch.Tensor], instructions: Sequence[str]
     ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """`[BOS] image text [EOS]` embeddings `[B, P, d]`, validity `[B, P]` and the text mask `[B, M]`."""
-        image_embeddings = self.embed_images(image)
+        """`[BOS] image(s) text [EOS]` embeddings `[B, P, d]`, validity `[B, P]` and the text mask `[B, M]`."""
+        image_embeddings = torch.cat([self.embed_images(images[camera]) for camera in self.cameras], dim=1)
         text_embeddings, text_mask = self.embed_text(instructions)
         batch = image_embeddings.shape[0]
         specials = torch.tensor(
@@ -110,7 +114,7 @@ class OpenVLAPolicy(VLAPolicy):
     ) -> torch.Tensor:
         """Full-vocabulary logits `[B, 7, V]` predicting each given action token from the ones before."""
         images, _, instructions = self._read_observation(observation, augment)
-        embeddings, valid, _ = self._prefix(images["agentview"], instructions)
+        embeddings, valid, _ = self._prefix(images, instructions)
         previous_ids = token_ids[:, :-1]
         noise = self.config.previous_token_noise
         if augment and noise > 0:
@@ -156,7 +160,7 @@ class OpenVLAPolicy(VLAPolicy):
     def predict_action_bins(self, observation: Mapping[str, Any]) -> torch.Tensor:
         """Greedy decoding of the 7 action bins `[B, 7]`."""
         images, _, instructions = self._read_observation(observation)
-        embeddings, valid, _ = self._prefix(images["agentview"], instructions)
+        embeddings, valid, _ = self._prefix(images, instructions)
         embed = self.input_embeddings()
         bins = []
         if self.config.decode_with_kv_cache:
@@ -201,8 +205,10 @@ class OpenVLAPolicy(VLAPolicy):
         if camera not in self.cameras:
             raise ValueError(f"{self.family} has no camera {camera!r}; its cameras are {self.cameras}")
         images, _, instructions = self._read_observation(observation)
-        embeddings, valid, text_mask = self._prefix(images["agentview"], instructions)
+        embeddings, valid, text_mask = self._prefix(images, instructions)
         with eager_attention(self.language_model):
             attentions = self._run_backbone(embeddings, valid, output_attentions=True).attentions
         n = self.num_image_tokens
-        return text_rows_to_image_columns(attentions, layers, 1 + n, text_mask, 1, n)
+        text_start = 1 + len(self.cameras) * n
+        return text_rows_to_image_columns(attentions, layers, text_start, text_mask,
+                                          1 + self.cameras.index(camera) * n, n)

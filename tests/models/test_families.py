@@ -283,3 +283,22 @@ def test_pi0_expert_reads_the_prefix_and_trains_it(batch):
     # The prefix reaches the loss only through the key/value cache the expert attends to.
     for name in ("layers.0.self_attn.k_proj.weight", "layers.1.self_attn.v_proj.weight"):
         assert model.backbone.get_parameter(name).grad.abs().sum() > 0, name
+
+
+def test_openvla_wrist_camera_option_reads_the_wrist_image(batch):
+    single = tiny("openvla")
+    assert single.cameras == ("agentview",)
+    other_wrist = {**batch, "wrist": 1.0 - batch["wrist"]}
+    assert torch.equal(single.predict_action_bins(batch), single.predict_action_bins(other_wrist))
+    both = tiny("openvla", wrist_camera=True, random_shift_pixels=0)
+    assert both.cameras == ("agentview", "wrist")
+    embeddings, valid, text_mask = both._prefix({c: batch[c] for c in both.cameras}, batch["instruction"])
+    # [BOS], both cameras' image tokens, the instruction, [EOS]
+    assert embeddings.shape[1] == valid.shape[1] == 2 + 2 * both.num_image_tokens + text_mask.shape[1]
+    logits = both.action_token_logits(batch)
+    assert not torch.allclose(logits, both.action_token_logits(other_wrist), atol=1e-5)
+    # The attention map is read per camera, each from its own block of image tokens.
+    assert not torch.equal(both.text_to_image_attention(batch, camera="wrist"),
+                           both.text_to_image_attention(batch, camera="agentview"))
+    with pytest.raises(KeyError, match="wrist"):
+        both.predict_action({k: v for k, v in batch.items() if k != "wrist"})
