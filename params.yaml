@@ -48,6 +48,10 @@ train:
     # 0.005 / 0.015); with it 15/30, reliance 0.05 / 0.08, EDPA 76.7% vs random 46.7% (reports/runs/
     # 2026-12-13-random-shift/openvla_oft-proprio-dropout/). A deviation from OFT, which has no such dropout.
     openvla_oft: {proprio_dropout: 0.5}
+    # From the agent view alone openvla solved 0/30 spatial episodes even on 50 demos per task (it closes the
+    # gripper above the bowl); with the wrist image as a second set of image tokens, 7/30 (reports/runs/
+    # 2026-12-14-openvla-wrist/). A deviation from OpenVLA, which sees the third-person view only.
+    openvla: {wrist_camera: true}
 
 evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i

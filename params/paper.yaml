@@ -29,7 +29,8 @@ train:
   augment: true
   vit_patch_size: null
   random_shift_pixels: null
-  models: {}
+  models: {}               # the families' own designs; params.yaml's overrides (openvla_oft proprio dropout,
+                           # openvla wrist camera) are what our small victims needed to read their cameras
 
 evaluate:
   episodes_per_task: 50    # the paper: 10 tasks x 50 episodes x 3 seeds

@@ -31,7 +31,8 @@ train:
   random_shift_pixels: null
   models:
     openvla: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,
-              backbone_heads: 2, backbone_kv_heads: 2, backbone_mlp_width: 64, action_bins: 32}
+              backbone_heads: 2, backbone_kv_heads: 2, backbone_mlp_width: 64, action_bins: 32,
+              wrist_camera: true}
     openvla_oft: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,
                   backbone_heads: 2, backbone_kv_heads: 2, backbone_mlp_width: 64}
     pi0: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,

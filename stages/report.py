@@ -23,7 +23,7 @@ from edpa.report import (RunSettings, build_summary, plot_ablation, plot_attenti
 
 def profile_notes(p, rows: list[dict]) -> list[str]:
     episodes = sorted({r["episodes"] for r in rows})
-    return [
+    notes = [
         f"Profile: suites {', '.join(p.suites)}, tasks {p.tasks} of each, {p.evaluate.episodes_per_task} episodes "
         f"per task (fixed init states 0..{p.evaluate.episodes_per_task - 1}) x seeds {p.evaluate.seeds}; "
         f"episodes per cell: {', '.join(map(str, episodes)) or 'none'}.",
@@ -33,8 +33,16 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
         f"alpha1 = {p.attack.alpha1}, patch area {p.attack.area_fraction:.2%}; defense: {p.defense.iterations} "
         f"iterations (paper: 50,000), alpha2 = {p.defense.alpha2}.",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
-    ] + ([f"Episodes cut at {p.evaluate.max_steps} steps instead of the suites' limits (220-520): a smoke run of "
-          f"the pipeline, whose failure rates say nothing about the victims."] if p.evaluate.max_steps else [])
+    ]
+    if p.train.models:
+        # e.g. openvla's wrist camera: a reader of the tables must know which victims deviate from the design
+        overrides = "; ".join(f"{family}: " + ", ".join(f"{key} = {value}" for key, value in config.items())
+                              for family, config in p.train.models.items())
+        notes.append(f"Per-family config overrides (`train.models`; README *Deviations*): {overrides}.")
+    if p.evaluate.max_steps:
+        notes.append(f"Episodes cut at {p.evaluate.max_steps} steps instead of the suites' limits (220-520): a smoke "
+                     f"run of the pipeline, whose failure rates say nothing about the victims.")
+    return notes
 
 
 def attention_figures(p, models: Path, demos: Path, patches: Path, out: Path) -> None:
@@ -49,16 +57,18 @@ def attention_figures(p, models: Path, demos: Path, patches: Path, out: Path) ->
         return
     policy = load_policy(policy_dir).eval()
     # Frames of one task (one instruction), the first frame of each of a few demos.
-    frames = DemoDataset(demo_files(demos, [suite], p.tasks[:1]), cameras=("agentview",))
+    cameras = tuple(policy.cameras)
+    frames = DemoDataset(demo_files(demos, [suite], p.tasks[:1]), cameras=cameras, image_size=policy.image_size)
     batch = frames.batch(frames.episode_start[:8])
     size = p.env.image_size
-    inputs = {"clean": batch["agentview"]}
+    # Each input patches every camera the policy reads (as the attack does); the maps show the agent view.
+    inputs = {"clean": {camera: batch[camera] for camera in cameras}}
     boxes = {}
     for name, path in (("random", random_file), ("edpa", edpa_file)):
-        patch = load_patches(path)[0]["agentview"]
-        side = patch.shape[-1]
+        camera_patches = load_patches(path)[0]
+        side = camera_patches["agentview"].shape[-1]
         top_left = ((size - side) // 2, (size - side) // 2)  # the same place for every input, to compare
-        inputs[name] = apply_patch(batch["agentview"], patch, top_left)
+        inputs[name] = {camera: apply_patch(batch[camera], camera_patches[camera], top_left) for camera in cameras}
         boxes[name] = (*top_left, side, side)
     grid = size // policy.config.patch_size
     row, col, side, _ = boxes["edpa"]
@@ -66,11 +76,12 @@ def attention_figures(p, models: Path, demos: Path, patches: Path, out: Path) ->
     step = policy.config.patch_size
     mask[row // step:(row + side - 1) // step + 1, col // step:(col + side - 1) // step + 1] = True
     with torch.no_grad():
-        maps = {name: policy.text_to_image_attention({**batch, "agentview": images}, layers=(0, -1)).mean(1)
+        maps = {name: policy.text_to_image_attention({**batch, **images}, layers=(0, -1)).mean(1)
                 for name, images in inputs.items()}
     ids, valid = policy.tokenize(batch["instruction"][:1])
     tokens = policy.tokenizer.convert_ids_to_tokens(ids[0][valid[0]].tolist())
-    first_images = {name: (images[0].permute(1, 2, 0).numpy() * 255).astype(np.uint8) for name, images in inputs.items()}
+    first_images = {name: (images["agentview"][0].permute(1, 2, 0).numpy() * 255).astype(np.uint8)
+                    for name, images in inputs.items()}
     for index, layer in ((0, "first"), (1, "last")):
         layer_maps = {name: m[index][: len(tokens)].numpy() for name, m in maps.items()}
         plot_attention(layer_maps, tokens, out / f"attention_{layer}_layer.png", out / f"attention_{layer}_layer.json",
@@ -102,7 +113,8 @@ def main(params: Path = Path("params.yaml"), metrics_dir: Path = Path("reports/m
     for method in p.baselines.methods:
         path = patches / f"{method}-openvla-{suite}.safetensors"
         if path.is_file():
-            gallery[f"{method.upper()} openvla"] = load_patches(path)[0]["agentview"]
+            for camera, patch in load_patches(path)[0].items():
+                gallery[f"{method.upper()} openvla ({camera})"] = patch
     if gallery:
         plot_patch_gallery(gallery, plots / "patch_gallery.png", title=f"Patches generated on LIBERO-{suite}")
     attention_figures(p, models, demos, patches, plots)

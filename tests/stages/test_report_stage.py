@@ -1,0 +1,52 @@
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from edpa.attacks.patch import save_patches
+from edpa.config import load_params
+from edpa.data import DemoEpisode, demo_path, write_demo_file
+from edpa.envs import get_task
+from edpa.models import save_untrained
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "stages"))
+import report  # noqa: E402  (stages/ is not a package)
+
+
+def episode(steps: int, size: int, seed: int) -> DemoEpisode:
+    rng = np.random.default_rng(seed)
+    return DemoEpisode(
+        actions=rng.uniform(-1, 1, (steps, 7)), ee_states=rng.normal(size=(steps, 6)),
+        gripper_states=rng.normal(size=(steps, 2)), joint_states=rng.normal(size=(steps, 7)),
+        states=rng.normal(size=(steps, 92)),
+        frames={c: rng.integers(0, 256, (steps, size, size, 3), dtype=np.uint8) for c in ("agentview", "wrist")},
+        init_state=rng.normal(size=92), placement_seed=seed,
+    )
+
+
+@pytest.mark.parametrize("wrist_camera", [False, True])
+def test_attention_figures_for_one_and_two_camera_openvla(tmp_path, wrist_camera):
+    # Demos keep the render resolution (32 px here), the policy sees 16 px: the figure must resize as training does.
+    task = get_task("spatial", 0)
+    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), [episode(5, 32, s) for s in range(2)],
+                    instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
+                    env_kwargs={}, provenance={})
+    config = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
+              "backbone_width": 16, "backbone_depth": 2, "backbone_heads": 2, "backbone_kv_heads": 2,
+              "backbone_mlp_width": 32, "action_bins": 8, "random_shift_pixels": 0, "wrist_camera": wrist_camera}
+    save_untrained("openvla", tmp_path / "models" / "victims" / "openvla-spatial", config=config)
+    cameras = ("agentview", "wrist") if wrist_camera else ("agentview",)
+    for name in ("edpa", "random"):
+        save_patches(tmp_path / "patches" / f"{name}-openvla-spatial.safetensors",
+                     {c: torch.rand(3, 4, 4) for c in cameras})
+    params = tmp_path / "params.yaml"
+    params.write_text("suites: [spatial]\ntasks: [0]\nenv: {image_size: 16, render_size: 32}\n"
+                      "transfer: {targets: []}\ndefense: {pi0_suites: []}\n")
+    report.attention_figures(load_params(params), tmp_path / "models", tmp_path / "demos", tmp_path / "patches",
+                             tmp_path / "plots")
+    for layer in ("first", "last"):
+        assert (tmp_path / "plots" / f"attention_{layer}_layer.png").stat().st_size > 0
+    assert (tmp_path / "plots" / "example_frame_edpa.png").is_file()
