@@ -61,3 +61,16 @@ for m in uada upa; do
 /usr/bin/time -f "%e s attack $m" .venv/bin/python $S/baseline.py $m spatial --name $m-$fam-spatial --params $P --demos $D --models $M --patches $PA --plots-dir $R/plots/attack --metrics-dir $R/metrics/attack
 /usr/bin/time -f "%e s eval $m" .venv/bin/python $S/evaluate.py $fam spatial --condition $m --patch $PA/$m-$fam-spatial.safetensors --name $fam-spatial-$m $EV
 done
+set -e
+cd /work/main
+D=/work/spatial50/data/demos; T=ovw50; P=/work/expS/params_ovw.yaml
+M=/work/expS/models_$T; R=/work/expS/reports_$T; PA=/work/expS/patches_$T
+export PYTHONPATH=/work/main
+S=stages; fam=openvla
+EV="--params $P --models $M --metrics-dir $R/metrics/eval --episodes-dir $R/eval"
+for m in uada upa; do
+/usr/bin/time -f "%e s attack $m" .venv/bin/python $S/baseline.py $m spatial --name $m-$fam-spatial --params $P --demos $D --models $M --patches $PA --plots-dir $R/plots/attack --metrics-dir $R/metrics/attack
+done
+for m in uada upa; do
+/usr/bin/time -f "%e s eval $m" .venv/bin/python $S/evaluate.py $fam spatial --condition $m --patch $PA/$m-$fam-spatial.safetensors --name $fam-spatial-$m $EV
+done
