@@ -60,7 +60,7 @@ def attention_figures(p, models: Path, demos: Path, patches: Path, out: Path) ->
     cameras = tuple(policy.cameras)
     frames = DemoDataset(demo_files(demos, [suite], p.tasks[:1]), cameras=cameras, image_size=policy.image_size)
     batch = frames.batch(frames.episode_start[:8])
-    size = p.env.image_size
+    size = policy.image_size
     # Each input patches every camera the policy reads (as the attack does); the maps show the agent view.
     inputs = {"clean": {camera: batch[camera] for camera in cameras}}
     boxes = {}

@@ -1,13 +1,13 @@
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 import torch
 
+from demo_fakes import make_episode
 from edpa.attacks.patch import save_patches
 from edpa.config import load_params
-from edpa.data import DemoEpisode, demo_path, write_demo_file
+from edpa.data import demo_path, write_demo_file
 from edpa.envs import get_task
 from edpa.models import save_untrained
 
@@ -16,22 +16,11 @@ sys.path.insert(0, str(ROOT / "stages"))
 import report  # noqa: E402  (stages/ is not a package)
 
 
-def episode(steps: int, size: int, seed: int) -> DemoEpisode:
-    rng = np.random.default_rng(seed)
-    return DemoEpisode(
-        actions=rng.uniform(-1, 1, (steps, 7)), ee_states=rng.normal(size=(steps, 6)),
-        gripper_states=rng.normal(size=(steps, 2)), joint_states=rng.normal(size=(steps, 7)),
-        states=rng.normal(size=(steps, 92)),
-        frames={c: rng.integers(0, 256, (steps, size, size, 3), dtype=np.uint8) for c in ("agentview", "wrist")},
-        init_state=rng.normal(size=92), placement_seed=seed,
-    )
-
-
 @pytest.mark.parametrize("wrist_camera", [False, True])
 def test_attention_figures_for_one_and_two_camera_openvla(tmp_path, wrist_camera):
     # Demos keep the render resolution (32 px here), the policy sees 16 px: the figure must resize as training does.
     task = get_task("spatial", 0)
-    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), [episode(5, 32, s) for s in range(2)],
+    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), [make_episode(5, 32, s) for s in range(2)],
                     instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
                     env_kwargs={}, provenance={})
     config = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
