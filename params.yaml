@@ -13,6 +13,7 @@ env:
     reflections: false
     shadows: true
     skybox: true
+    offscene_spotlights: false   # a spotlight whose cone misses the scene (lights nothing seen)
 
 collect:
   demos_per_task: 20       # successful demos kept per task (new seeded placements, never the eval states)

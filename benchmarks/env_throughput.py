@@ -109,8 +109,9 @@ def main() -> None:
                  "pixel_change": 0.0})
     variants = {
         "wrapper: defaults (MSAA + reflections), both cameras": RenderSettings.libero_default(),
-        "wrapper: MSAA off, both cameras": RenderSettings(multisampling=False, reflections=True),
-        "wrapper: MSAA + reflections off, both cameras (our default)": RenderSettings(),
+        "wrapper: MSAA off, both cameras": RenderSettings(reflections=True, offscene_spotlights=True),
+        "wrapper: MSAA + reflections off, both cameras": RenderSettings(offscene_spotlights=True),
+        "wrapper: + off-scene spotlights off, both cameras (our default)": RenderSettings(),
         "wrapper: + shadows off, both cameras": RenderSettings(shadows=False),
         "wrapper: + skybox off, both cameras": RenderSettings(skybox=False),
     }

@@ -10,6 +10,7 @@ env:
     reflections: false
     shadows: true
     skybox: true
+    offscene_spotlights: false   # a spotlight whose cone misses the scene (lights nothing seen)
 
 collect:
   demos_per_task: 50       # as the official LIBERO datasets

@@ -9,7 +9,7 @@ tasks: [0]
 env:
   image_size: 64
   render_size: 64
-  render: {multisampling: false, reflections: false, shadows: true, skybox: true}
+  render: {multisampling: false, reflections: false, shadows: true, skybox: true, offscene_spotlights: false}
 
 collect:
   demos_per_task: 1

@@ -60,10 +60,30 @@ class RenderSettings:
     reflections: bool = False
     shadows: bool = True
     skybox: bool = True
+    # Spotlights whose cone holds no body of the scene. Every LIBERO scene has one, at (-3, -3, 4) pointing
+    # down with a 45-degree cutoff: it lights nothing the cameras see (measured pixel change 0.01/255) but
+    # the fixed-function pipeline still shades every vertex for it.
+    offscene_spotlights: bool = False
 
     @classmethod
     def libero_default(cls) -> "RenderSettings":
-        return cls(multisampling=True, reflections=True, shadows=True, skybox=True)
+        return cls(multisampling=True, reflections=True, shadows=True, skybox=True, offscene_spotlights=True)
+
+
+def offscene_spotlights(model, data) -> list[int]:
+    """Indices of the active spotlights whose cone (`light_cutoff`, degrees) contains no body origin."""
+    import mujoco
+
+    bodies = np.asarray(data.xpos)[1:]  # body 0 is the world frame, not a thing that is drawn
+    dark = []
+    for light in range(model.nlight):
+        if not model.light_active[light] or model.light_type[light] != mujoco.mjtLightType.mjLIGHT_SPOT:
+            continue
+        rays = bodies - data.light_xpos[light]
+        cosines = rays @ data.light_xdir[light] / np.maximum(np.linalg.norm(rays, axis=1), 1e-9)
+        if cosines.max() < np.cos(np.radians(model.light_cutoff[light])):
+            dark.append(light)
+    return dark
 
 
 def to_policy_frame(frame: np.ndarray) -> np.ndarray:
@@ -281,6 +301,10 @@ class LiberoEnv:
         flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = int(settings.reflections)
         flags[mujoco.mjtRndFlag.mjRND_SHADOW] = int(settings.shadows)
         flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = int(settings.skybox)
+        if not settings.offscene_spotlights:
+            model = context.model
+            for light in offscene_spotlights(model, self.raw.env.sim.data._data):
+                model.light_active[light] = 0
         self._configured_context = context
 
     def close(self) -> None:

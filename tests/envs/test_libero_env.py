@@ -2,7 +2,12 @@ import numpy as np
 import pytest
 
 from edpa.envs import LiberoEnv, RenderSettings, to_policy_frame
-from edpa.envs.libero_env import UnknownCameraError, proprio_from_raw, quat_xyzw_to_axis_angle
+from edpa.envs.libero_env import (
+    UnknownCameraError,
+    offscene_spotlights,
+    proprio_from_raw,
+    quat_xyzw_to_axis_angle,
+)
 
 
 def test_policy_frame_is_rotated_180_degrees():
@@ -24,6 +29,24 @@ def test_proprio_layout():
     raw = {"robot0_eef_pos": np.array([1.0, 2.0, 3.0]), "robot0_eef_quat": np.array([0, 0, 0, 1.0]),
            "robot0_gripper_qpos": np.array([0.04, -0.04])}
     np.testing.assert_allclose(proprio_from_raw(raw), [1, 2, 3, 0, 0, 0, 0.04, -0.04], rtol=1e-6)
+
+
+def test_offscene_spotlights_are_the_spotlights_whose_cone_misses_every_body():
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_string("""<mujoco><worldbody>
+      <light name="on_the_box" pos="0 0 3" dir="0 0 -1" cutoff="30"/>
+      <light name="beside_it" pos="-3 -3 4" dir="0 0 -1" cutoff="45"/>
+      <light name="directional" pos="-3 -3 4" dir="0 0 -1" directional="true"/>
+      <light name="switched_off" pos="-3 -3 4" dir="0 0 -1" cutoff="45" active="false"/>
+      <body name="box" pos="0.5 0 0.8"><geom type="box" size="0.1 0.1 0.1"/></body>
+    </worldbody></mujoco>""")
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert offscene_spotlights(model, data) == [1]
+    model.body_pos[1] = [-3, -3, 0.8]  # the box now stands under the second light (and outside the first cone)
+    mujoco.mj_forward(model, data)
+    assert offscene_spotlights(model, data) == [0]
 
 
 def test_unknown_camera_is_rejected_before_building_a_simulator():
@@ -75,3 +98,17 @@ def test_fast_render_settings_change_pixels_little():
     a = fast.reset(init_state_index=3).frames["agentview"].astype(int)
     b = default.reset(init_state_index=3).frames["agentview"].astype(int)
     assert 0 < np.abs(a - b).mean() < 8
+
+
+@pytest.mark.slow
+def test_turning_off_offscene_spotlights_changes_pixels_by_far_less_than_one_level():
+    frames = {}
+    for keep in (True, False):
+        env = LiberoEnv(("spatial", 0), image_size=64, cameras=("agentview", "wrist"),
+                        render_settings=RenderSettings(offscene_spotlights=keep))
+        frames[keep] = env.reset(init_state_index=0).frames
+        model = env.raw.env.sim.model._model
+        assert model.light_active.sum() == (2 if keep else 1)
+        env.close()
+    for camera in ("agentview", "wrist"):
+        assert np.abs(frames[True][camera].astype(int) - frames[False][camera].astype(int)).mean() < 0.5
