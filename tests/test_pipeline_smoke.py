@@ -26,7 +26,9 @@ UPSTREAM = ("collect", "train_base", "finetune")
 
 
 def run(args: list[str], cwd: Path, timeout: int, stdout_only: bool = False) -> str:
-    env = {**os.environ, "PATH": f"{VENV_BIN}{os.pathsep}{os.environ.get('PATH', '')}"}
+    # The copy's own `edpa`, not the editable install's: an edit to the working tree during the run
+    # (measured: a forced rerun of collect@spatial then wrote different demos) must not reach the stages.
+    env = {**os.environ, "PATH": f"{VENV_BIN}{os.pathsep}{os.environ.get('PATH', '')}", "PYTHONPATH": str(cwd)}
     proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, f"{' '.join(args)} failed ({proc.returncode}):\n{output[-6000:]}"

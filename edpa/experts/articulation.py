@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from edpa.experts.goals import ExpertGaveUp, UnsupportedGoalError
-from edpa.experts.grasping import FINGER_INNER, FINGER_OUTER, FINGERTIP_BELOW_EEF, _min_width_direction, obstacle_points
+from edpa.experts.grasping import FINGER_HALF_WIDTH, FINGER_INNER, FINGER_OUTER, FINGERTIP_BELOW_EEF, _min_width_direction, obstacle_points
 from edpa.experts.motion import GRIPPER_CLOSE, GRIPPER_OPEN, down_orientation, rotation_error
 from edpa.experts.primitives import table_height
 from edpa.experts.skills import SkillContext, rotation_about
@@ -34,6 +34,7 @@ _HINGE = int(mujoco.mjtJoint.mjJNT_HINGE)
 
 PULL_OVERSHOOT = 0.03  # pull past the joint limit: the limit stops the drawer, the stall ends the move
 STANDOFF = 0.09  # eef distance in front of the handle before the straight approach
+PUSH_LEAN = 0.5  # rad the fingertips lean toward the push when closing a drawer
 GRIPPER_STEP = 0.25  # the Panda gripper command moves 0.01 per sim step, 25 sim steps per control step
 
 
@@ -177,8 +178,63 @@ def _go_to_handle_front(ctx: SkillContext, front: np.ndarray, frame: np.ndarray,
     yield from ctx.move(front, orientation=frame, pos_tol=0.008, yaw_tol=0.06, max_steps=50)
 
 
+def push_drawer_closed(ctx: SkillContext, art: Articulation, attempt: int = 0):
+    """Push the handle bar home with the closed fingertips of a top-down hand.
+
+    Closing needs no grasp, and a horizontal hand (fingers closing vertically, ~0.2 m tall across
+    them) cannot get down to a bottom drawer's handle ~5 cm above the table at all.
+    """
+    scene = ctx.scene
+    pull_dir = art.axis * art.open_sign
+    pull_dir = pull_dir / np.linalg.norm(pull_dir)
+    _, per_geom = moving_geom_points(ctx, art)
+    centre, _ = handle_box(per_geom, pull_dir)
+    face = max(float((points @ pull_dir).max()) for points in per_geom)  # the handle's outer face
+    # Fingertips level with the bar (the closed fingers' ~5 cm cover it), never on the table.
+    eef_z = max(centre[2] + 0.004 * attempt, _table_z(ctx) + FINGERTIP_BELOW_EEF + 0.012)
+    start = centre + pull_dir * (face - centre @ pull_dir + FINGER_HALF_WIDTH + 0.02)
+    start = ctx.jitter(start, 0.03)
+    start[2] = eef_z
+    yaw = float(np.arctan2(pull_dir[1], pull_dir[0])) + np.pi / 2  # fingers side by side along the bar
+    # Fingertips leaning into the push: an upright hand at the bar has the forearm right above it,
+    # which hits the cabinet's top edge ~5 cm before a bottom drawer is home.
+    push_dir = -pull_dir * [1.0, 1.0, 0.0]
+    lean = rotation_about(np.cross([0.0, 0.0, -1.0], push_dir / np.linalg.norm(push_dir)), PUSH_LEAN)
+    frame = down_orientation(yaw, tilt=lean)
+    logger.debug("step %d drawer %s: push closed from %s (handle %s)", ctx.steps, art.joint, np.round(start, 3), np.round(centre, 3))
+
+    yield from ctx.close_gripper(min_steps=2, max_steps=4)
+    ctx.gripper = GRIPPER_CLOSE
+    here = ctx.eef_pos()
+    points = obstacle_points(scene)
+    lo, hi = np.minimum(here[:2], start[:2]) - 0.06, np.maximum(here[:2], start[:2]) + 0.06
+    near = points[np.all((points[:, :2] > lo) & (points[:, :2] < hi), axis=1)] if len(points) else points
+    safe_z = max(here[2], (float(near[:, 2].max()) + 0.06) if len(near) else start[2] + 0.1)
+    safe_z = min(safe_z, _table_z(ctx) + 0.42)
+    yield from ctx.move([here[0], here[1], safe_z], pos_tol=0.02, max_steps=30)
+    yield from ctx.move([start[0], start[1], safe_z], orientation=frame, pos_tol=0.015, yaw_tol=0.1, max_steps=60)
+    yield from ctx.move(start, orientation=frame, pos_tol=0.008, yaw_tol=0.08, max_steps=50)
+    q0 = scene.joint_qpos(art.joint)
+    travel = abs(art.limit_closed - q0) + 0.02 + PULL_OVERSHOOT  # the 2 cm gap to the bar, then past home
+    begin = ctx.eef_pos()
+    legs = max(1, int(np.ceil(travel / 0.05)))
+    for leg in range(1, legs + 1):
+        target = begin - pull_dir * travel * leg / legs
+        reached = yield from ctx.move(target, orientation=frame, pos_tol=0.01, yaw_tol=0.1, max_steps=25, speed=0.6, stall_steps=6)
+        if not reached and leg < legs:
+            break  # home against the limit (or blocked)
+    logger.debug("step %d drawer %s: qpos %.3f -> %.3f", ctx.steps, art.joint, q0, scene.joint_qpos(art.joint))
+    back = ctx.eef_pos() + pull_dir * 0.06
+    yield from ctx.move(back, orientation=frame, pos_tol=0.02, max_steps=20)
+    yield from ctx.move(ctx.eef_pos() + [0.0, 0.0, 0.08], pos_tol=0.02, max_steps=20)
+    ctx.gripper = GRIPPER_OPEN
+
+
 def operate_drawer(ctx: SkillContext, art: Articulation, open_it: bool, attempt: int = 0):
-    """Grasp the handle bar with a horizontal gripper and pull it open / push it closed."""
+    """Grasp the handle bar with a horizontal gripper and pull it open; closing pushes instead."""
+    if not open_it:
+        yield from push_drawer_closed(ctx, art, attempt)
+        return
     scene = ctx.scene
     pull_dir = art.axis * art.open_sign  # world direction the handle moves when opening
     pull_dir = pull_dir / np.linalg.norm(pull_dir)
@@ -219,10 +275,9 @@ def operate_drawer(ctx: SkillContext, art: Articulation, open_it: bool, attempt:
     back = ctx.eef_pos() + pull_dir * 0.08
     yield from ctx.move(back, orientation=frame, gripper=GRIPPER_OPEN, pos_tol=0.02, max_steps=25)
     up = ctx.eef_pos() + np.array([0.0, 0.0, 0.08])
-    yield from ctx.move(up, orientation=frame, pos_tol=0.02, max_steps=20)
-    # Back to pointing down here, clear of everything: the next pick assumes a top-down hand.
+    # Up and back to pointing down at once, clear of the handle: the next pick assumes a top-down hand.
     yield from ctx.move(up, orientation=down_orientation(np.arctan2(pull_dir[1], pull_dir[0]) + np.pi / 2),
-                        pos_tol=0.02, yaw_tol=0.15, max_steps=15)
+                        pos_tol=0.02, yaw_tol=0.15, max_steps=25)
 
 
 def door_push_point(points: np.ndarray, hinge: np.ndarray, axis: np.ndarray, swing: float,

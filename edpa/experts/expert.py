@@ -117,7 +117,11 @@ class ScriptedExpert:
             yield from self._open_container_if_closed(subgoal.region)
             yield from primitives.pick_and_place(ctx, subgoal.obj, subgoal.region, inside=True, attempt=attempt)
         elif isinstance(subgoal, PlaceOn):
-            yield from primitives.pick_and_place(ctx, subgoal.obj, subgoal.target, inside=False, attempt=attempt)
+            # Objects still to go onto the same target: the first one must leave them room.
+            pending = tuple(s.obj for s in self.subgoals if isinstance(s, PlaceOn) and s.target == subgoal.target
+                            and s.obj != subgoal.obj and not self.scene.predicate_holds(s.bddl))
+            yield from primitives.pick_and_place(ctx, subgoal.obj, subgoal.target, inside=False, attempt=attempt,
+                                                 pending=pending)
         elif isinstance(subgoal, OpenArticulated):
             yield from operate_articulated(ctx, subgoal.target, open_it=True, attempt=attempt)
         elif isinstance(subgoal, CloseArticulated):

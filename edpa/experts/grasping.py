@@ -126,14 +126,23 @@ def _min_width_direction(points_xy: np.ndarray, n_angles: int = 90) -> tuple[flo
     return best
 
 
+COMFORTABLE_REACH = 0.72  # m from the robot base (horizontal); beyond it grasps are penalised ...
+REACH_PENALTY_PER_M = 4.0  # ... by this much per metre (a score unit is one collision)
+
+
 def plan_grasps(
     scene: Scene,
     name: str,
     current_yaw: float,
     robot_base_xy: np.ndarray,
     support_z: float | None = None,
+    parts: bool = False,
 ) -> list[GraspPlan]:
-    """Grasp candidates for object ``name``, best first (fewest collisions, then preferences)."""
+    """Grasp candidates for object ``name``, best first (fewest collisions, then preferences).
+
+    ``parts``: also offer pinches of single narrow parts (a mug's handle) next to the whole-object
+    grasps, for a caller that needs the hand away from the object's body (into a microwave).
+    """
     own = sample_geom_points(scene, object_geom_ids(scene, name), spacing=0.006)
     others = obstacle_points(scene, exclude=(name,))
     bottom, top = own[:, 2].min(), own[:, 2].max()
@@ -151,6 +160,10 @@ def plan_grasps(
         collisions = hits_other + hits_own
         clearance = min(clear_other, clear_own)
         plan = GraspPlan(position, float(yaw), kind, collisions, clearance)
+        # Near the edge of the workspace the arm stalls centimetres short of the grasp (libero_spatial
+        # task 6: the far rim of a bowl 0.8 m out, closed 3 cm too high): prefer what it reaches.
+        reach = float(np.linalg.norm(position[:2] - robot_base_xy))
+        preference += REACH_PENALTY_PER_M * max(reach - COMFORTABLE_REACH, 0.0)
         # Lower score is better: collisions dominate, then clearance (capped), then preferences.
         score = collisions * 1.0 - min(clearance, 0.03) * 10.0 + preference
         candidates.append((score, plan))
@@ -193,9 +206,11 @@ def plan_grasps(
             preference = 0.2 + 0.1 * (1.0 - float(u @ toward_robot)) - 5.0 * (grasp_world[2] - top)
             consider(grasp_world, yaw, "rim", preference)
 
-    if not candidates:
+    if not candidates or parts:
         # Nothing fits the whole object (a moka pot: body wider than the open gripper, no rim):
         # pinch one narrow part of it instead, such as a handle, if the fingers clear the rest.
+        whole = candidates
+        candidates = []
         for gid in object_geom_ids(scene, name):
             part = scene.geom_points([gid])
             if part[:, 2].max() - part[:, 2].min() < 0.02:
@@ -206,7 +221,14 @@ def plan_grasps(
             pad_z = max(part[:, 2].max() - 0.015, part[:, 2].min() + 0.011)
             turn = abs(((yaw - current_yaw) + np.pi / 2) % np.pi - np.pi / 2)
             consider([centre[0], centre[1], pad_z], yaw, "part", 0.5 + 0.05 * turn)
-        candidates = [c for c in candidates if c[1].collisions == 0]
+            if parts:
+                # Also across the part's other side: the fingers then straddle a mug's handle bar
+                # side by side instead of one of them landing between the bar and the mug.
+                other = yaw + np.pi / 2
+                proj = part[:, :2] @ np.array([np.cos(other), np.sin(other)])
+                if proj.max() - proj.min() <= MAX_ACROSS_WIDTH:
+                    consider([centre[0], centre[1], pad_z], other, "part", 0.7 + 0.05 * (np.pi / 2 - turn))
+        candidates = whole + [c for c in candidates if c[1].collisions == 0]
     if not candidates:
         # An ExpertGaveUp, so the episode ends with a reason instead of crashing a batch.
         raise ExpertGaveUp(f"no grasp candidate for {name!r} (too wide for an across grasp, too flat for a rim pinch)")

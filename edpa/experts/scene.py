@@ -190,8 +190,11 @@ class Scene:
 
     # ---- contacts / predicates ------------------------------------------------------------
     def is_grasping(self, name: str) -> bool:
-        """Both finger pads touch the object (robosuite's own grasp test)."""
-        return bool(self.env._check_grasp(self.env.robots[0].gripper, self.get_object(name).contact_geoms))
+        """Each finger (pad or finger body) touches the object. Not robosuite's pads-only test: a rim
+        pinched deep between the fingers touches one finger's body only, though lifted firmly."""
+        gripper = self.env.robots[0].gripper
+        groups = [gripper.important_geoms["left_finger"], gripper.important_geoms["right_finger"]]
+        return bool(self.env._check_grasp(groups, self.get_object(name).contact_geoms))
 
     def touches_gripper(self, name: str) -> bool:
         gripper = self.env.robots[0].gripper
