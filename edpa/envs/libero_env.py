@@ -61,8 +61,8 @@ class RenderSettings:
     shadows: bool = True
     skybox: bool = True
     # Spotlights whose cone holds no body of the scene. Every LIBERO scene has one, at (-3, -3, 4) pointing
-    # down with a 45-degree cutoff: it lights nothing the cameras see (measured pixel change 0.01/255) but
-    # the fixed-function pipeline still shades every vertex for it.
+    # down with a 45-degree cutoff: it lights nothing the cameras see (mean pixel change <= 0.23/255 over
+    # six scenes) but the fixed-function pipeline still shades every vertex for it.
     offscene_spotlights: bool = False
 
     @classmethod

@@ -23,7 +23,7 @@ from edpa.experts.grasping import (
     sample_geom_points,
     object_geom_ids,
 )
-from edpa.experts.motion import GRIPPER_OPEN
+from edpa.experts.motion import GRIPPER_OPEN, down_orientation
 from edpa.experts.leaning import exit_distance, leaned_frame, overhang_lean
 from edpa.experts.skills import SkillContext
 
@@ -210,6 +210,13 @@ def carry_and_release(
     yield from ctx.move(retreat, gripper=GRIPPER_OPEN, pos_tol=0.02, max_steps=20, speed=0.6)
 
 
+def _region_box(ctx: SkillContext, target: str) -> tuple[np.ndarray, np.ndarray]:
+    """(centre, world-axis half extents) of region site ``target``."""
+    scene = ctx.scene
+    centre = scene.site_pos(target)
+    return centre, np.abs(scene.site_mat(target) @ np.asarray(scene.env.object_sites_dict[target].size))
+
+
 def placement_target(ctx: SkillContext, target: str, inside: bool) -> tuple[np.ndarray, float, tuple[str, ...]]:
     """(target xy for the object's body, release height of its bottom, names to ignore on the path).
 
@@ -217,8 +224,7 @@ def placement_target(ctx: SkillContext, target: str, inside: bool) -> tuple[np.n
     """
     scene = ctx.scene
     if scene.is_site(target):
-        centre = scene.site_pos(target)
-        half = np.abs(scene.site_mat(target) @ np.asarray(scene.env.object_sites_dict[target].size))
+        centre, half = _region_box(ctx, target)
         if inside:
             release = centre[2] - half[2] + 0.03
         else:
@@ -251,8 +257,7 @@ def free_spot(ctx: SkillContext, obj: str, target: str, pending: tuple[str, ...]
     from scipy.spatial import cKDTree
 
     scene = ctx.scene
-    centre = scene.site_pos(target)
-    half = np.abs(scene.site_mat(target) @ np.asarray(scene.env.object_sites_dict[target].size))
+    centre, half = _region_box(ctx, target)
     parent = scene.site_parent(target)
     # Obstacles: what sticks up above the support surface inside the region (the stove's own top is not one).
     lo, hi = centre[:2] - half[:2], centre[:2] + half[:2]
@@ -292,12 +297,6 @@ def free_spot(ctx: SkillContext, obj: str, target: str, pending: tuple[str, ...]
     return best
 
 
-def _region_box(ctx: SkillContext, target: str) -> tuple[np.ndarray, np.ndarray]:
-    scene = ctx.scene
-    centre = scene.site_pos(target)
-    return centre, np.abs(scene.site_mat(target) @ np.asarray(scene.env.object_sites_dict[target].size))
-
-
 def covered_opening(ctx: SkillContext, obj: str, target: str):
     """(outward xy unit vector of the opening, support height) when region ``target`` is roofed
     over by its parent (a microwave), else None.
@@ -333,7 +332,8 @@ def covered_opening(ctx: SkillContext, obj: str, target: str):
     if float(np.median(roofs)) > support + height + 0.06:
         return None  # open from above (a basket, a drawer): the usual top-down release works
     walls = points[(points[:, 2] > support + 0.01) & (points[:, 2] < support + height)]
-    radius = float(np.max(np.linalg.norm(_footprint_xy(ctx, obj) - _footprint_xy(ctx, obj).mean(axis=0), axis=1)))
+    footprint = _footprint_xy(ctx, obj)
+    radius = float(np.max(np.linalg.norm(footprint - footprint.mean(axis=0), axis=1)))
     radius = min(radius, 0.05)
     open_dirs = []
     for angle in np.linspace(-np.pi, np.pi, 32, endpoint=False):
@@ -507,8 +507,7 @@ def push_deeper(ctx: SkillContext, obj: str, target: str, out: np.ndarray):
     Released with the hand outside, the body sits only ~1 cm inside the region's open side (a
     mug held by its handle), where a small slip leaves it outside or tilted on the floor's edge.
     """
-    from edpa.experts.articulation import frame_from_axes
-    from edpa.experts.motion import down_orientation
+    from edpa.experts.articulation import frame_from_axes  # articulation imports this module
 
     scene = ctx.scene
     centre, half = _region_box(ctx, target)
