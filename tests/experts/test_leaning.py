@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from edpa.experts.grasping import _swept_gripper_hits
-from edpa.experts.leaning import hand_hits, leaned_frame, object_sweep_hits
+from edpa.experts.grasping import GraspPlan, _swept_gripper_hits
+from edpa.experts.leaning import GRAZE_POINTS, hand_hits, leaned_frame, object_sweep_hits, upright_is_clear
 from edpa.experts.motion import down_orientation
 
 
@@ -46,3 +46,16 @@ def test_leaning_away_from_an_overhang_clears_hand_and_lift():
     assert len(away) == 1
     assert hand_hits(drawer, grasp, away[0]) == 0
     assert object_sweep_hits(bowl, drawer, away[0]) == 0
+
+
+def test_upright_stays_when_the_overhang_only_grazes_the_rim():
+    # The drawer bottom overhangs the bowl's far rim by one row of points (libero_spatial task 4:
+    # a bowl deep in an opened top drawer): the upright pick is kept. Overhanging the bowl's
+    # half, it is not.
+    bowl = _box([-0.08, -0.05, 0.90], [0.01, 0.05, 0.95])
+    plan = GraspPlan(np.array([-0.07, 0.0, 0.93]), np.pi / 2, "rim", 0, 0.01)
+    grazing = _box([0.015, -0.01, 1.055], [0.2, 0.01, 1.065])
+    grazed = object_sweep_hits(bowl, grazing, leaned_frame(plan.yaw, 0.0))
+    assert 0 < grazed <= GRAZE_POINTS
+    assert upright_is_clear(bowl, grazing, plan)
+    assert not upright_is_clear(bowl, _box([-0.03, -0.2, 1.055], [0.2, 0.2, 1.065]), plan)
