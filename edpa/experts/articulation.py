@@ -24,7 +24,7 @@ import numpy as np
 from edpa.experts.goals import ExpertGaveUp, UnsupportedGoalError
 from edpa.experts.grasping import FINGER_HALF_WIDTH, FINGER_INNER, FINGER_OUTER, FINGERTIP_BELOW_EEF, _min_width_direction, obstacle_points
 from edpa.experts.motion import GRIPPER_CLOSE, GRIPPER_OPEN, down_orientation, rotation_error
-from edpa.experts.primitives import table_height
+from edpa.experts.primitives import MAX_EEF_Z_ABOVE_TABLE, table_height
 from edpa.experts.skills import SkillContext, rotation_about
 
 logger = logging.getLogger(__name__)
@@ -152,10 +152,6 @@ def gripper_steps_for_opening(opening: float, full: float = 0.078) -> int:
 
 # ---- primitives ------------------------------------------------------------------------------------
 
-def _table_z(ctx: SkillContext) -> float:
-    return table_height(ctx)
-
-
 def _set_partial_opening(ctx: SkillContext, opening: float):
     """Close fully, then open for just enough steps; command 0 then holds that opening."""
     yield from ctx.set_gripper(GRIPPER_CLOSE, steps=9)
@@ -163,19 +159,19 @@ def _set_partial_opening(ctx: SkillContext, opening: float):
     ctx.gripper = 0.0
 
 
-def _go_to_handle_front(ctx: SkillContext, front: np.ndarray, frame: np.ndarray, exclude: tuple[str, ...]):
-    """Rise clear of the scene, turn the hand, then travel to ``front`` (in front of the handle)."""
+def _travel_high_to(ctx: SkillContext, target: np.ndarray, frame: np.ndarray, exclude: tuple[str, ...] = (),
+                    margin: float = 0.08, clearance: float = 0.08, final_yaw_tol: float = 0.06):
+    """Rise clear of what lies around the way (``margin`` beyond its xy box), turn the hand to
+    ``frame`` up there, then come down to ``target`` only over the last stretch."""
     here = ctx.eef_pos()
-    # Turn the wrist up high where nothing is in reach, then travel at the front point's height
-    # only over the last stretch.
     points = obstacle_points(ctx.scene, exclude=exclude)
-    lo, hi = np.minimum(here[:2], front[:2]) - 0.08, np.maximum(here[:2], front[:2]) + 0.08
+    lo, hi = np.minimum(here[:2], target[:2]) - margin, np.maximum(here[:2], target[:2]) + margin
     near = points[np.all((points[:, :2] > lo) & (points[:, :2] < hi), axis=1)] if len(points) else points
-    safe_z = max(here[2], front[2] + 0.05, (float(near[:, 2].max()) + 0.08) if len(near) else 0.0)
-    safe_z = min(safe_z, _table_z(ctx) + 0.42)
+    top = float(near[:, 2].max()) + clearance if len(near) else target[2] + 0.1
+    safe_z = min(max(here[2], target[2] + 0.05, top), table_height(ctx) + MAX_EEF_Z_ABOVE_TABLE)
     yield from ctx.move([here[0], here[1], safe_z], pos_tol=0.02, max_steps=30)
-    yield from ctx.move([front[0], front[1], safe_z], orientation=frame, pos_tol=0.02, yaw_tol=0.1, max_steps=60)
-    yield from ctx.move(front, orientation=frame, pos_tol=0.008, yaw_tol=0.06, max_steps=50)
+    yield from ctx.move([target[0], target[1], safe_z], orientation=frame, pos_tol=0.02, yaw_tol=0.1, max_steps=60)
+    yield from ctx.move(target, orientation=frame, pos_tol=0.008, yaw_tol=final_yaw_tol, max_steps=50)
 
 
 def push_drawer_closed(ctx: SkillContext, art: Articulation, attempt: int = 0):
@@ -191,7 +187,7 @@ def push_drawer_closed(ctx: SkillContext, art: Articulation, attempt: int = 0):
     centre, _ = handle_box(per_geom, pull_dir)
     face = max(float((points @ pull_dir).max()) for points in per_geom)  # the handle's outer face
     # Fingertips level with the bar (the closed fingers' ~5 cm cover it), never on the table.
-    eef_z = max(centre[2] + 0.004 * attempt, _table_z(ctx) + FINGERTIP_BELOW_EEF + 0.012)
+    eef_z = max(centre[2] + 0.004 * attempt, table_height(ctx) + FINGERTIP_BELOW_EEF + 0.012)
     start = centre + pull_dir * (face - centre @ pull_dir + FINGER_HALF_WIDTH + 0.02)
     start = ctx.jitter(start, 0.03)
     start[2] = eef_z
@@ -205,15 +201,7 @@ def push_drawer_closed(ctx: SkillContext, art: Articulation, attempt: int = 0):
 
     yield from ctx.close_gripper(min_steps=2, max_steps=4)
     ctx.gripper = GRIPPER_CLOSE
-    here = ctx.eef_pos()
-    points = obstacle_points(scene)
-    lo, hi = np.minimum(here[:2], start[:2]) - 0.06, np.maximum(here[:2], start[:2]) + 0.06
-    near = points[np.all((points[:, :2] > lo) & (points[:, :2] < hi), axis=1)] if len(points) else points
-    safe_z = max(here[2], (float(near[:, 2].max()) + 0.06) if len(near) else start[2] + 0.1)
-    safe_z = min(safe_z, _table_z(ctx) + 0.42)
-    yield from ctx.move([here[0], here[1], safe_z], pos_tol=0.02, max_steps=30)
-    yield from ctx.move([start[0], start[1], safe_z], orientation=frame, pos_tol=0.015, yaw_tol=0.1, max_steps=60)
-    yield from ctx.move(start, orientation=frame, pos_tol=0.008, yaw_tol=0.08, max_steps=50)
+    yield from _travel_high_to(ctx, start, frame, margin=0.06, clearance=0.06, final_yaw_tol=0.08)
     q0 = scene.joint_qpos(art.joint)
     travel = abs(art.limit_closed - q0) + 0.02 + PULL_OVERSHOOT  # the 2 cm gap to the bar, then past home
     begin = ctx.eef_pos()
@@ -248,7 +236,7 @@ def operate_drawer(ctx: SkillContext, art: Articulation, open_it: bool, attempt:
     grasp = centre - pull_dir * (0.002 * attempt)
     grasp = ctx.jitter(grasp, 0.03)
     # A low handle leaves no room under a wide-open lower finger: open only as far as needed.
-    room = min(grasp[2] - _table_z(ctx), 0.06) if abs(finger_axis[2]) > 0.7 else 0.06
+    room = min(grasp[2] - table_height(ctx), 0.06) if abs(finger_axis[2]) > 0.7 else 0.06
     opening = float(np.clip(2 * (room - (FINGER_OUTER - FINGER_INNER)) - 0.01, handle_thickness + 0.012, 0.078))
     front = grasp + pull_dir * (STANDOFF + depth / 2)
     logger.debug("step %d drawer %s: handle %s size %s, open=%s", ctx.steps, art.joint, np.round(centre, 3), np.round(size, 3), open_it)
@@ -256,7 +244,7 @@ def operate_drawer(ctx: SkillContext, art: Articulation, open_it: bool, attempt:
     yield from ctx.open_gripper(steps=4)
     if opening < 0.075:
         yield from _set_partial_opening(ctx, opening)
-    yield from _go_to_handle_front(ctx, front, frame, exclude=())
+    yield from _travel_high_to(ctx, front, frame)
     yield from ctx.move(grasp, orientation=frame, pos_tol=0.005, yaw_tol=0.05, max_steps=40, speed=0.5)
     yield from ctx.close_gripper()
     q0 = scene.joint_qpos(art.joint)
@@ -321,7 +309,7 @@ def operate_door(ctx: SkillContext, art: Articulation, open_it: bool, attempt: i
     # The rotation of the leaf in the world is about `axis` by the change in qpos.
     start = door_push_point(points, hinge, axis, swing, radius_fraction=0.75 - 0.1 * attempt)
     start = ctx.jitter(start, 0.03)
-    start[2] = max(start[2], _table_z(ctx) + FINGERTIP_BELOW_EEF + 0.03)
+    start[2] = max(start[2], table_height(ctx) + FINGERTIP_BELOW_EEF + 0.03)
     # Finger axis along the leaf, so the closed fingers make a wide paddle against the door.
     leaf_yaw = float(np.arctan2(*(start - hinge)[[1, 0]]))
     yield from ctx.close_gripper(min_steps=2, max_steps=4)
