@@ -46,6 +46,7 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
     oracle_jobs = [ExpertJob(spec(t, ()), (c.seed, t.index, i, 0), 0.0, init_state_index=i)
                    for t in tasks for i in range(c.oracle_inits)]
     oracle = run_jobs(run_expert_job, oracle_jobs, c.workers, desc=f"expert oracle {suite}")
+    oracle_done = time.perf_counter()
 
     # Demonstrations from new seeded placements, in waves until each task has enough or runs out of attempts.
     kept = {t.index: {} for t in tasks}
@@ -112,7 +113,9 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
         "workers": c.workers,
         "per_task": per_task,
     })
-    write_timing(metrics_dir / f"collect_{suite}.json", time.perf_counter() - started, workers=c.workers)
+    # The issue's collection-time budget is about the demos; the oracle's share is kept apart.
+    write_timing(metrics_dir / f"collect_{suite}.json", time.perf_counter() - started, workers=c.workers,
+                 oracle_s=round(oracle_done - started, 1), demos_s=round(time.perf_counter() - oracle_done, 1))
     short = [n for n, v in per_task.items() if v["demos_kept"] < c.demos_per_task]
     if short:
         print(f"warning: {len(short)} task(s) below {c.demos_per_task} demos after {c.max_attempts_per_task} "

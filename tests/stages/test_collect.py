@@ -41,6 +41,9 @@ def test_collect_writes_libero_demos_and_expert_metrics(tmp_path):
     (task,) = metrics["per_task"].values()
     assert task["demos_kept"] == 1 and task["oracle_episodes"] == 1
     assert 0 <= task["success_rate"] <= 1 and task["frames"] > 0
+    timing = json.loads((tmp_path / "timings" / "collect_spatial.json").read_text())
+    assert 0 < timing["oracle_s"] and 0 < timing["demos_s"]
+    assert timing["oracle_s"] + timing["demos_s"] <= timing["wall_time_s"] + 0.2
     (path,) = (tmp_path / "demos" / "spatial").glob("*_demo.hdf5")
     demo = read_demo_file(path)
     assert demo.attrs["mujoco_version"] and demo.attrs["robosuite_version"] == "1.4.0"
