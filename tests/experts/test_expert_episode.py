@@ -16,6 +16,9 @@ from edpa.envs import LiberoEnv
     ("long", 2, 0),  # "turn on the stove and put the moka pot on it" (knob, then a handle grasp)
     ("long", 1, 0),  # two boxes into one basket: leaving the basket must not hook and drag its wall
     ("long", 0, 2),  # a box on the floor beside the table must not lower the carry height under the basket rim
+    ("long", 3, 0),  # bowl into the bottom drawer, then close it by pushing the handle (leaned hand)
+    ("goal", 3, 0),  # open the top drawer, then a leaned pick of the bowl under the opened drawer
+    ("spatial", 4, 3),  # a bowl deep in an opened top drawer: only grazed overhead, so the upright pick (in time)
 ])
 def test_expert_solves_a_task_from_a_fixed_init_state(suite, task, init):
     env = LiberoEnv((suite, task), cameras=())
