@@ -159,12 +159,12 @@ def _set_partial_opening(ctx: SkillContext, opening: float):
     ctx.gripper = 0.0
 
 
-def _travel_high_to(ctx: SkillContext, target: np.ndarray, frame: np.ndarray, exclude: tuple[str, ...] = (),
-                    margin: float = 0.08, clearance: float = 0.08, final_yaw_tol: float = 0.06):
+def _travel_high_to(ctx: SkillContext, target: np.ndarray, frame: np.ndarray, margin: float = 0.08,
+                     clearance: float = 0.08, final_yaw_tol: float = 0.06):
     """Rise clear of what lies around the way (``margin`` beyond its xy box), turn the hand to
     ``frame`` up there, then come down to ``target`` only over the last stretch."""
     here = ctx.eef_pos()
-    points = obstacle_points(ctx.scene, exclude=exclude)
+    points = obstacle_points(ctx.scene)
     lo, hi = np.minimum(here[:2], target[:2]) - margin, np.maximum(here[:2], target[:2]) + margin
     near = points[np.all((points[:, :2] > lo) & (points[:, :2] < hi), axis=1)] if len(points) else points
     top = float(near[:, 2].max()) + clearance if len(near) else target[2] + 0.1
