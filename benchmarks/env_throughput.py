@@ -67,6 +67,36 @@ def time_wrapper(task, image_size: int, actions: np.ndarray, settings: RenderSet
     return rate, env
 
 
+def time_resets(task, image_size: int, resets: int) -> dict[str, float]:
+    """Seconds per episode reset (LIBERO rebuilds the simulator on every reset), both cameras: the stock
+    env (reset + set_init_state + first frames), our wrapper keeping its GL context, and our wrapper with
+    the context rebuilt on each reset as robosuite does."""
+    from libero.libero.envs import OffScreenRenderEnv
+
+    init_states = np.load(task.init_states_path)["states"]
+    with contextlib.redirect_stdout(io.StringIO()):
+        stock = OffScreenRenderEnv(bddl_file_name=str(task.bddl_path), camera_heights=image_size,
+                                   camera_widths=image_size)
+    stock.reset()
+    start = time.perf_counter()
+    for i in range(resets):
+        stock.reset()
+        stock.set_init_state(init_states[i])
+    seconds = {"LIBERO default": (time.perf_counter() - start) / resets}
+    stock.close()
+    for name, rebuild in (("wrapper, context kept", False), ("wrapper, context rebuilt", True)):
+        env = LiberoEnv(task, image_size=image_size, cameras=("agentview", "wrist"))
+        env.reset(init_state_index=0)  # the first reset also resizes the framebuffer once
+        start = time.perf_counter()
+        for i in range(resets):
+            if rebuild:
+                env._release_render_context()
+            env.reset(init_state_index=i)
+        seconds[name] = (time.perf_counter() - start) / resets
+        env.close()
+    return seconds
+
+
 def pixel_change(env: LiberoEnv, reference: list[dict], every: int) -> float:
     """Mean |pixel - default pixel| (0..255) on the same simulator states."""
     diffs = []
@@ -86,6 +116,7 @@ def main() -> None:
     parser.add_argument("--image-size", type=int, default=128)
     parser.add_argument("--steps", type=int, default=60)
     parser.add_argument("--repeats", type=int, default=3, help="interleaved rounds; the best rate of each is kept")
+    parser.add_argument("--resets", type=int, default=3, help="episode resets timed per variant (0: skip)")
     parser.add_argument("--out", default="reports/benchmarks/env_throughput.json")
     args = parser.parse_args()
 
@@ -127,6 +158,8 @@ def main() -> None:
     env.close()
     rows.append({"setting": "wrapper: our default, agent view only", "steps_per_s": rate})
 
+    reset_seconds = time_resets(task, args.image_size, args.resets) if args.resets else {}
+
     result = {
         "task": f"{args.suite}/{args.task} {task.name}",
         "image_size": args.image_size,
@@ -138,6 +171,7 @@ def main() -> None:
         "load_average": os.getloadavg(),
         "ratio_wrapper_to_default": ours["steps_per_s"] / default_rate,
         "target_ratio": 2.5,
+        "reset_seconds": reset_seconds,
     }
     print(f"{'setting':64s} {'steps/s':>8s} {'pixel change':>13s}")
     for row in rows:
@@ -145,6 +179,8 @@ def main() -> None:
         print(f"{row['setting']:64s} {row['steps_per_s']:8.1f} {change:>13s}")
     print(f"ratio wrapper (both cameras) / LIBERO default: {result['ratio_wrapper_to_default']:.2f}x (target 2.5x); "
           f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    for name, seconds in reset_seconds.items():
+        print(f"reset, {name:54s} {seconds:6.2f} s")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2))

@@ -86,6 +86,14 @@ def offscene_spotlights(model, data) -> list[int]:
     return dark
 
 
+def _asset_signature(model) -> tuple:
+    """What a GL render context uploads from a model: meshes, textures, height fields, skins, fonts' sizes."""
+    raw = model._model
+    return (raw.nmesh, raw.nmeshvert, raw.nmeshface, raw.ntex, raw.ntexdata, raw.nhfield, raw.nhfielddata,
+            raw.nskin, raw.nmat, hash(raw.mesh_vert.tobytes()), hash(raw.tex_data.tobytes()),
+            raw.vis.quality.shadowsize, raw.vis.global_.offwidth, raw.vis.global_.offheight)
+
+
 def to_policy_frame(frame: np.ndarray) -> np.ndarray:
     """LIBERO renders upside down (OpenGL convention); policies see it rotated 180 degrees, as OpenVLA."""
     return np.ascontiguousarray(frame[::-1, ::-1])
@@ -168,6 +176,9 @@ class LiberoEnv:
             )
         self._init_states: np.ndarray | None = None
         self._configured_context = None
+        self._carried_context = None
+        if self.cameras:
+            self._keep_render_context_across_resets()
         self.raw_obs: dict = {}
         self.steps = 0
         # Cumulative wall time, for the throughput benchmarks (where a rollout's time goes).
@@ -205,8 +216,9 @@ class LiberoEnv:
         if init_state_index is None and seed is None:
             raise ValueError("pass init_state_index (evaluation) or seed (new placements)")
         self.raw.seed(int(seed if seed is not None else init_state_index))
-        # LIBERO's reset rebuilds the simulator and its render context.
-        self._release_render_context()
+        # LIBERO's reset rebuilds the simulator; the render context is carried over to it (see
+        # `_keep_render_context_across_resets`).
+        self._carried_context = self._render_context()
         self.raw_obs = self.raw.reset()
         if self._render_context() is not None:
             _live_envs.add(self)
@@ -258,6 +270,45 @@ class LiberoEnv:
         self.time_render_s += time.perf_counter() - start
         return frames
 
+    def _keep_render_context_across_resets(self) -> None:
+        """Carry the GL render context over to the simulator that every hard reset rebuilds.
+
+        Building a context uploads every mesh and texture of the scene (~300k faces) to llvmpipe: measured
+        4.8 s of a 13.8 s reset on a loaded 2-core machine, twice per reset when multisampling was switched
+        off afterwards. A rebuilt simulator of the same task has the same meshes, textures and materials
+        (only where the fixtures stand differs, and that lives in the model and data the scene is updated
+        from on every frame), so the uploaded assets stay valid: frames are pixel-identical
+        (tests/envs/test_libero_env.py)."""
+        env = self.raw.env
+        initialize_sim = env._initialize_sim
+
+        def initialize_sim_keeping_context(xml_string=None):
+            # robosuite has destroyed the old simulator by now; `reset` kept its context.
+            previous, self._carried_context = self._carried_context, None
+            initialize_sim(xml_string)
+            if previous is not None:
+                self._rebind_render_context(previous, env.sim)
+
+        env._initialize_sim = initialize_sim_keeping_context
+
+    def _rebind_render_context(self, context, sim) -> None:
+        import mujoco
+
+        if _asset_signature(context.model) != _asset_signature(sim.model):
+            # Not the same scene after all: robosuite builds a fresh context for it.
+            context.gl_ctx.make_current()
+            context.con.free()
+            context.gl_ctx.free()
+            self._configured_context = None
+            return
+        context.sim = sim
+        context.model = sim.model
+        context.data = sim.data
+        context.scn = mujoco.MjvScene(sim.model._model, maxgeom=1000)
+        sim._render_context_offscreen = context
+        # The new model and scene need the render settings again (the framebuffer keeps its samples).
+        self._configured_context = None
+
     def _render_context(self):
         return getattr(getattr(getattr(self.raw, "env", None), "sim", None), "_render_context_offscreen", None)
 
@@ -280,6 +331,8 @@ class LiberoEnv:
         context.gl_ctx.make_current()
         context.con.free()
         context.gl_ctx.free()
+        # A freed context must not be drawn with (or carried over to the next simulator).
+        self.raw.env.sim._render_context_offscreen = None
         self._configured_context = None
 
     def _apply_render_settings(self) -> None:
@@ -291,9 +344,9 @@ class LiberoEnv:
         # LIBERO rebuilds the simulator (and its render context) on every reset.
         settings = self.render_settings
         offsamples = 4 if settings.multisampling else 0
-        if context.model.vis.quality.offsamples != offsamples:
-            # Multisampling is baked into the GL framebuffer: rebuild it.
-            context.model.vis.quality.offsamples = offsamples
+        context.model.vis.quality.offsamples = offsamples
+        if context.con.offSamples != offsamples:
+            # Multisampling is baked into the GL framebuffer: rebuild it (once: the context outlives resets).
             context.gl_ctx.make_current()
             context.con.free()
             context._set_mujoco_context_and_buffers()

@@ -112,3 +112,24 @@ def test_turning_off_offscene_spotlights_changes_pixels_by_far_less_than_one_lev
         env.close()
     for camera in ("agentview", "wrist"):
         assert np.abs(frames[True][camera].astype(int) - frames[False][camera].astype(int)).mean() < 0.5
+
+
+@pytest.mark.slow
+def test_render_context_outlives_resets_and_draws_what_a_fresh_context_draws():
+    # Two envs in one process also checks that neither draws with the other's GL objects.
+    kept = LiberoEnv(("goal", 1), image_size=64, cameras=("agentview", "wrist"))
+    fresh = LiberoEnv(("goal", 1), image_size=64, cameras=("agentview", "wrist"))
+    context = None
+    for init in (0, 1, 2):
+        a = kept.reset(init_state_index=init)
+        context = context or kept._render_context()
+        assert kept._render_context() is context
+        fresh._release_render_context()  # robosuite then builds a new context during the reset
+        b = fresh.reset(init_state_index=init)
+        for _ in range(2):
+            for camera in ("agentview", "wrist"):
+                np.testing.assert_array_equal(a.frames[camera], b.frames[camera])
+            action = np.array([0.3, 0.0, -0.2, 0.0, 0.0, 0.0, -1.0])
+            (a, _), (b, _) = kept.step(action), fresh.step(action)
+    kept.close()
+    fresh.close()
