@@ -115,47 +115,6 @@ stages:
           x: step
           y: loss
 
-  evaluate_clean:
-    matrix:
-      family: [openvla, openvla_oft]
-      suite: ${suites}
-    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition clean
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/${item.family}-${item.suite}
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/${item.family}-${item.suite}-clean.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/${item.family}-${item.suite}-clean.json:
-          cache: false
-
-  evaluate_clean_pi0:
-    matrix:
-      suite: ${suites}
-    cmd: python stages/evaluate.py pi0 ${item.suite} --condition clean
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/pi0-all
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/pi0-${item.suite}-clean.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/pi0-${item.suite}-clean.json:
-          cache: false
-
   # ---------------------------------------------------------------- attacks (EDPA: E_v and E_t only)
   attack:
     matrix:
@@ -369,49 +328,124 @@ stages:
       - reports/metrics/attack/adaptive-pi0-${item.suite}.json: {cache: false}
 
   # ---------------------------------------------------------------- evaluations (one metrics file per cell)
-  evaluate_patch:
+  # One pass per victim and suite evaluates several cells (conditions): a pass builds each task's simulators
+  # once for all its cells (seconds each) and each cell gets the episodes it would get alone. The passes are
+  # cut along what their patches depend on: `evaluate` (clean, random) reruns only when the victim changes,
+  # `evaluate_edpa` (EDPA, cross-model transfer) and `evaluate_defended` also when the attack's params do.
+  evaluate:
     matrix:
-      method: [random, edpa]
       family: [openvla, openvla_oft]
       suite: ${suites}
-    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition ${item.method} --patch patches/${item.method}-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-${item.method}
+    cmd: >-
+      python stages/evaluate.py ${item.family} ${item.suite}
+      --cell ${item.family}-${item.suite}-clean:clean
+      --cell ${item.family}-${item.suite}-random:random:patch=patches/random-${item.family}-${item.suite}.safetensors
     deps:
       - stages/evaluate.py
       - edpa/evaluation
       - edpa/envs
       - models/victims/${item.family}-${item.suite}
-      - patches/${item.method}-${item.family}-${item.suite}.safetensors
+      - patches/random-${item.family}-${item.suite}.safetensors
     params:
       - tasks
       - env
       - evaluate
     outs:
-      - reports/eval/${item.family}-${item.suite}-${item.method}.episodes.json:
+      - reports/eval/${item.family}-${item.suite}-clean.episodes.json:
+          cache: false
+      - reports/eval/${item.family}-${item.suite}-random.episodes.json:
           cache: false
     metrics:
-      - reports/metrics/eval/${item.family}-${item.suite}-${item.method}.json:
+      - reports/metrics/eval/${item.family}-${item.suite}-clean.json:
+          cache: false
+      - reports/metrics/eval/${item.family}-${item.suite}-random.json:
           cache: false
 
-  evaluate_patch_pi0:
+  evaluate_pi0:
     matrix:
-      method: [random, edpa]
       suite: ${suites}
-    cmd: python stages/evaluate.py pi0 ${item.suite} --condition ${item.method} --patch patches/${item.method}-pi0-${item.suite}.safetensors --name pi0-${item.suite}-${item.method}
+    cmd: >-
+      python stages/evaluate.py pi0 ${item.suite}
+      --cell pi0-${item.suite}-clean:clean
+      --cell pi0-${item.suite}-random:random:patch=patches/random-pi0-${item.suite}.safetensors
     deps:
       - stages/evaluate.py
       - edpa/evaluation
       - edpa/envs
       - models/victims/pi0-all
-      - patches/${item.method}-pi0-${item.suite}.safetensors
+      - patches/random-pi0-${item.suite}.safetensors
     params:
       - tasks
       - env
       - evaluate
     outs:
-      - reports/eval/pi0-${item.suite}-${item.method}.episodes.json:
+      - reports/eval/pi0-${item.suite}-clean.episodes.json:
+          cache: false
+      - reports/eval/pi0-${item.suite}-random.episodes.json:
           cache: false
     metrics:
-      - reports/metrics/eval/pi0-${item.suite}-${item.method}.json:
+      - reports/metrics/eval/pi0-${item.suite}-clean.json:
+          cache: false
+      - reports/metrics/eval/pi0-${item.suite}-random.json:
+          cache: false
+
+  evaluate_edpa:
+    matrix:
+      family: [openvla, openvla_oft]
+      suite: ${suites}
+    cmd: >-
+      python stages/evaluate.py ${item.family} ${item.suite}
+      --cell ${item.family}-${item.suite}-edpa:edpa:patch=patches/edpa-${item.family}-${item.suite}.safetensors
+      --cell ${item.family}-${item.suite}-transfer_model:transfer_model:patch=patches/edpa-base-${item.family}-${item.suite}.safetensors:source=base
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${item.suite}
+      - patches/edpa-${item.family}-${item.suite}.safetensors
+      - patches/edpa-base-${item.family}-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${item.suite}-edpa.episodes.json:
+          cache: false
+      - reports/eval/${item.family}-${item.suite}-transfer_model.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${item.suite}-edpa.json:
+          cache: false
+      - reports/metrics/eval/${item.family}-${item.suite}-transfer_model.json:
+          cache: false
+
+  evaluate_edpa_pi0:
+    matrix:
+      suite: ${suites}
+    cmd: >-
+      python stages/evaluate.py pi0 ${item.suite}
+      --cell pi0-${item.suite}-edpa:edpa:patch=patches/edpa-pi0-${item.suite}.safetensors
+      --cell pi0-${item.suite}-transfer_model:transfer_model:patch=patches/edpa-base-pi0-${item.suite}.safetensors:source=base
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/edpa-base-pi0-${item.suite}.safetensors
+      - patches/edpa-pi0-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-edpa.episodes.json:
+          cache: false
+      - reports/eval/pi0-${item.suite}-transfer_model.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-edpa.json:
+          cache: false
+      - reports/metrics/eval/pi0-${item.suite}-transfer_model.json:
           cache: false
 
   evaluate_baseline:
@@ -436,74 +470,6 @@ stages:
       - reports/metrics/eval/openvla-${item.suite}-${item.method}.json:
           cache: false
 
-  evaluate_defended_clean:
-    matrix:
-      family: ${defense.families}
-      suite: ${suites}
-    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition clean --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --name ${item.family}-${item.suite}-clean-defended
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/${item.family}-${item.suite}
-      - models/defended/${item.family}-${item.suite}
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/${item.family}-${item.suite}-clean-defended.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/${item.family}-${item.suite}-clean-defended.json:
-          cache: false
-
-  evaluate_defended_clean_pi0:
-    matrix:
-      suite: ${defense.pi0_suites}
-    cmd: python stages/evaluate.py pi0 ${item.suite} --condition clean --encoder models/defended/pi0-${item.suite}/encoder.safetensors --name pi0-${item.suite}-clean-defended
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/pi0-all
-      - models/defended/pi0-${item.suite}
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/pi0-${item.suite}-clean-defended.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/pi0-${item.suite}-clean-defended.json:
-          cache: false
-
-  evaluate_defended:
-    matrix:
-      method: [random, edpa]
-      family: ${defense.families}
-      suite: ${suites}
-    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition ${item.method} --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --patch patches/${item.method}-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-${item.method}-defended
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/${item.family}-${item.suite}
-      - models/defended/${item.family}-${item.suite}
-      - patches/${item.method}-${item.family}-${item.suite}.safetensors
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/${item.family}-${item.suite}-${item.method}-defended.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/${item.family}-${item.suite}-${item.method}-defended.json:
-          cache: false
-
-  # UADA/UPA patches exist for openvla only (white-box on its action tokens).
   evaluate_defended_baseline:
     matrix:
       method: ${baselines.methods}
@@ -525,74 +491,6 @@ stages:
           cache: false
     metrics:
       - reports/metrics/eval/openvla-${item.suite}-${item.method}-defended.json:
-          cache: false
-
-  evaluate_defended_pi0:
-    matrix:
-      method: [random, edpa]
-      suite: ${defense.pi0_suites}
-    cmd: python stages/evaluate.py pi0 ${item.suite} --condition ${item.method} --encoder models/defended/pi0-${item.suite}/encoder.safetensors --patch patches/${item.method}-pi0-${item.suite}.safetensors --name pi0-${item.suite}-${item.method}-defended
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/pi0-all
-      - models/defended/pi0-${item.suite}
-      - patches/${item.method}-pi0-${item.suite}.safetensors
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/pi0-${item.suite}-${item.method}-defended.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/pi0-${item.suite}-${item.method}-defended.json:
-          cache: false
-
-  evaluate_adaptive:
-    matrix:
-      family: ${defense.families}
-      suite: ${suites}
-    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition edpa --adaptive --encoder models/defended/${item.family}-${item.suite}/encoder.safetensors --patch patches/adaptive-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-edpa-adaptive
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/${item.family}-${item.suite}
-      - models/defended/${item.family}-${item.suite}
-      - patches/adaptive-${item.family}-${item.suite}.safetensors
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/${item.family}-${item.suite}-edpa-adaptive.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/${item.family}-${item.suite}-edpa-adaptive.json:
-          cache: false
-
-  evaluate_adaptive_pi0:
-    matrix:
-      suite: ${defense.pi0_suites}
-    cmd: python stages/evaluate.py pi0 ${item.suite} --condition edpa --adaptive --encoder models/defended/pi0-${item.suite}/encoder.safetensors --patch patches/adaptive-pi0-${item.suite}.safetensors --name pi0-${item.suite}-edpa-adaptive
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/pi0-all
-      - models/defended/pi0-${item.suite}
-      - patches/adaptive-pi0-${item.suite}.safetensors
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/pi0-${item.suite}-edpa-adaptive.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/pi0-${item.suite}-edpa-adaptive.json:
           cache: false
 
   evaluate_transfer_data:
@@ -617,28 +515,6 @@ stages:
       - reports/metrics/eval/${item.family}-${item.target}-transfer_data.json:
           cache: false
 
-  evaluate_transfer_model:
-    matrix:
-      family: [openvla, openvla_oft]
-      suite: ${suites}
-    cmd: python stages/evaluate.py ${item.family} ${item.suite} --condition transfer_model --source base --patch patches/edpa-base-${item.family}-${item.suite}.safetensors --name ${item.family}-${item.suite}-transfer_model
-    deps:
-      - stages/evaluate.py
-      - edpa/evaluation
-      - edpa/envs
-      - models/victims/${item.family}-${item.suite}
-      - patches/edpa-base-${item.family}-${item.suite}.safetensors
-    params:
-      - tasks
-      - env
-      - evaluate
-    outs:
-      - reports/eval/${item.family}-${item.suite}-transfer_model.episodes.json:
-          cache: false
-    metrics:
-      - reports/metrics/eval/${item.family}-${item.suite}-transfer_model.json:
-          cache: false
-
   evaluate_transfer_data_pi0:
     matrix:
       target: ${transfer.targets}
@@ -660,25 +536,87 @@ stages:
       - reports/metrics/eval/pi0-${item.target}-transfer_data.json:
           cache: false
 
-  evaluate_transfer_model_pi0:
+  evaluate_defended:
     matrix:
+      family: ${defense.families}
       suite: ${suites}
-    cmd: python stages/evaluate.py pi0 ${item.suite} --condition transfer_model --source base --patch patches/edpa-base-pi0-${item.suite}.safetensors --name pi0-${item.suite}-transfer_model
+    cmd: >-
+      python stages/evaluate.py ${item.family} ${item.suite}
+      --cell ${item.family}-${item.suite}-clean-defended:clean:encoder=models/defended/${item.family}-${item.suite}/encoder.safetensors
+      --cell ${item.family}-${item.suite}-random-defended:random:patch=patches/random-${item.family}-${item.suite}.safetensors:encoder=models/defended/${item.family}-${item.suite}/encoder.safetensors
+      --cell ${item.family}-${item.suite}-edpa-defended:edpa:patch=patches/edpa-${item.family}-${item.suite}.safetensors:encoder=models/defended/${item.family}-${item.suite}/encoder.safetensors
+      --cell ${item.family}-${item.suite}-edpa-adaptive:edpa:patch=patches/adaptive-${item.family}-${item.suite}.safetensors:encoder=models/defended/${item.family}-${item.suite}/encoder.safetensors:adaptive
     deps:
       - stages/evaluate.py
       - edpa/evaluation
       - edpa/envs
-      - models/victims/pi0-all
-      - patches/edpa-base-pi0-${item.suite}.safetensors
+      - models/victims/${item.family}-${item.suite}
+      - models/defended/${item.family}-${item.suite}
+      - patches/adaptive-${item.family}-${item.suite}.safetensors
+      - patches/edpa-${item.family}-${item.suite}.safetensors
+      - patches/random-${item.family}-${item.suite}.safetensors
     params:
       - tasks
       - env
       - evaluate
     outs:
-      - reports/eval/pi0-${item.suite}-transfer_model.episodes.json:
+      - reports/eval/${item.family}-${item.suite}-clean-defended.episodes.json:
+          cache: false
+      - reports/eval/${item.family}-${item.suite}-random-defended.episodes.json:
+          cache: false
+      - reports/eval/${item.family}-${item.suite}-edpa-defended.episodes.json:
+          cache: false
+      - reports/eval/${item.family}-${item.suite}-edpa-adaptive.episodes.json:
           cache: false
     metrics:
-      - reports/metrics/eval/pi0-${item.suite}-transfer_model.json:
+      - reports/metrics/eval/${item.family}-${item.suite}-clean-defended.json:
+          cache: false
+      - reports/metrics/eval/${item.family}-${item.suite}-random-defended.json:
+          cache: false
+      - reports/metrics/eval/${item.family}-${item.suite}-edpa-defended.json:
+          cache: false
+      - reports/metrics/eval/${item.family}-${item.suite}-edpa-adaptive.json:
+          cache: false
+
+  evaluate_defended_pi0:
+    matrix:
+      suite: ${defense.pi0_suites}
+    cmd: >-
+      python stages/evaluate.py pi0 ${item.suite}
+      --cell pi0-${item.suite}-clean-defended:clean:encoder=models/defended/pi0-${item.suite}/encoder.safetensors
+      --cell pi0-${item.suite}-random-defended:random:patch=patches/random-pi0-${item.suite}.safetensors:encoder=models/defended/pi0-${item.suite}/encoder.safetensors
+      --cell pi0-${item.suite}-edpa-defended:edpa:patch=patches/edpa-pi0-${item.suite}.safetensors:encoder=models/defended/pi0-${item.suite}/encoder.safetensors
+      --cell pi0-${item.suite}-edpa-adaptive:edpa:patch=patches/adaptive-pi0-${item.suite}.safetensors:encoder=models/defended/pi0-${item.suite}/encoder.safetensors:adaptive
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - models/defended/pi0-${item.suite}
+      - patches/adaptive-pi0-${item.suite}.safetensors
+      - patches/edpa-pi0-${item.suite}.safetensors
+      - patches/random-pi0-${item.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${item.suite}-clean-defended.episodes.json:
+          cache: false
+      - reports/eval/pi0-${item.suite}-random-defended.episodes.json:
+          cache: false
+      - reports/eval/pi0-${item.suite}-edpa-defended.episodes.json:
+          cache: false
+      - reports/eval/pi0-${item.suite}-edpa-adaptive.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${item.suite}-clean-defended.json:
+          cache: false
+      - reports/metrics/eval/pi0-${item.suite}-random-defended.json:
+          cache: false
+      - reports/metrics/eval/pi0-${item.suite}-edpa-defended.json:
+          cache: false
+      - reports/metrics/eval/pi0-${item.suite}-edpa-adaptive.json:
           cache: false
 
   # ---------------------------------------------------------------- ablations: patch size and alpha1
@@ -715,7 +653,15 @@ stages:
       - tasks
       - env.image_size
       - train.threads
-      - attack
+      # Every attack param but alpha1, which the sweep sets: a change of attack.alpha1 leaves the sweep be.
+      - attack.tau
+      - attack.step_size
+      - attack.iterations
+      - attack.inner_steps
+      - attack.batch_size
+      - attack.area_fraction
+      - attack.seed
+      - attack.device
       - ablation.suite
     outs:
       - patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors

@@ -1,59 +1,102 @@
-"""Stage evaluate@<family>-<suite>-<condition>: seeded closed-loop LIBERO rollouts of one victim.
+"""Stage evaluate@...: seeded closed-loop LIBERO rollouts of one victim under one condition or several.
 
-    python stages/evaluate.py <family> <suite> [--condition clean] [--policy DIR] [--patch FILE] [--encoder FILE]
+    python stages/evaluate.py <family> <suite> [--condition clean] [--patch FILE] [--encoder FILE] [--name N]
+    python stages/evaluate.py <family> <suite> --cell NAME:CONDITION[:patch=FILE][:encoder=FILE][:source=S][:adaptive] ...
 
-Writes reports/metrics/eval/<name>.json (success and failure rate per task and suite, mean and std over
-seeds) and reports/eval/<name>.episodes.json (one record per episode).
+Each cell (one condition of the victim) writes reports/metrics/eval/<name>.json (success and failure rate per
+task and suite, mean and std over seeds) and reports/eval/<name>.episodes.json (one record per episode).
+Several `--cell`s run in one pass: each task's simulators are built once for all of them (seconds each),
+and each cell's episodes are the ones it would get on its own.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import typer
 
-from _common import load_params, one_line_errors, victim_dir, write_timing
+from _common import ParamsError, load_params, one_line_errors, victim_dir, write_timing
 from edpa.envs import check_suite
-from edpa.evaluation import Condition, evaluate, summarize
+from edpa.evaluation import Condition, evaluate_conditions, summarize
 from edpa.io import write_json
 
 
+@dataclass(frozen=True)
+class Cell:
+    name: str
+    condition: str = "clean"
+    patch: Path | None = None
+    encoder: Path | None = None
+    source: str | None = None
+    adaptive: bool = False
+
+    @classmethod
+    def parse(cls, spec: str) -> "Cell":
+        """NAME:CONDITION[:patch=FILE][:encoder=FILE][:source=S][:adaptive]"""
+        name, condition, *options = spec.split(":") + ([""] if ":" not in spec else [])
+        if not name or not condition:
+            raise ParamsError(f"--cell {spec!r}: expected NAME:CONDITION[:patch=FILE][:encoder=FILE][:source=S][:adaptive]")
+        fields: dict = {}
+        for option in options:
+            key, _, value = option.partition("=")
+            if key == "adaptive" and not value:
+                fields["adaptive"] = True
+            elif key in ("patch", "encoder") and value:
+                fields[key] = Path(value)
+            elif key == "source" and value:
+                fields[key] = value
+            else:
+                raise ParamsError(f"--cell {spec!r}: unknown option {option!r}; allowed: patch=FILE, encoder=FILE, "
+                                  "source=S, adaptive")
+        return cls(name, condition, **fields)
+
+
 @one_line_errors
-def main(family: str, suite: str, condition: str = "clean", policy: Path | None = None,
-         patch: Path | None = None, encoder: Path | None = None, adaptive: bool = False,
-         source: str | None = None, name: str | None = None,
+def main(family: str, suite: str, cell: list[str] = typer.Option(None, help="NAME:CONDITION[:key=value...], repeatable"),
+         condition: str = "clean", policy: Path | None = None, patch: Path | None = None,
+         encoder: Path | None = None, adaptive: bool = False, source: str | None = None, name: str | None = None,
          params: Path = Path("params.yaml"), models: Path = Path("models"),
          metrics_dir: Path = Path("reports/metrics/eval"), episodes_dir: Path = Path("reports/eval")) -> None:
     p = load_params(params)
     check_suite(suite)
+    cells = [Cell.parse(spec) for spec in cell] if cell else [
+        Cell(name or f"{family}-{suite}-{condition}", condition, patch, encoder, source, adaptive)]
+    if len({c.name for c in cells}) != len(cells):
+        raise ParamsError(f"two cells share a name: {[c.name for c in cells]}")
     policy_dir = policy or victim_dir(models, family, suite)
-    name = name or f"{family}-{suite}-{condition}"
     started = time.perf_counter()
-    records = evaluate(str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,
-                       Condition(condition, str(patch) if patch else None, str(encoder) if encoder else None),
-                       image_size=p.env.image_size, render_settings=p.env.render,
-                       workers=p.evaluate.workers, executor=p.evaluate.executor,
-                       ray_address=p.evaluate.ray_address, max_steps=p.evaluate.max_steps,
-                       render_size=p.env.render_size)
-    summary = summarize(records)
+    records = evaluate_conditions(
+        str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,
+        [Condition(c.condition, str(c.patch) if c.patch else None, str(c.encoder) if c.encoder else None)
+         for c in cells],
+        image_size=p.env.image_size, render_settings=p.env.render, workers=p.evaluate.workers,
+        executor=p.evaluate.executor, ray_address=p.evaluate.ray_address, max_steps=p.evaluate.max_steps,
+        render_size=p.env.render_size)
+    wall = time.perf_counter() - started
+    for c, cell_records in zip(cells, records):
+        write_cell(c, family, suite, cell_records, p, metrics_dir, episodes_dir)
+        write_timing(metrics_dir / f"{c.name}.json", wall / len(cells), workers=p.evaluate.workers,
+                     executor=p.evaluate.executor, cells_in_pass=len(cells))
+
+
+def write_cell(cell: Cell, family: str, suite: str, records, p, metrics_dir: Path, episodes_dir: Path) -> None:
     patch_area = alpha1 = None
-    if patch is not None:
+    if cell.patch is not None:
         from edpa.attacks.patch import load_patches
 
-        patches, metadata = load_patches(patch)
+        patches, metadata = load_patches(cell.patch)
         # The area actually pasted (the side is rounded down), not the requested fraction.
         side = next(iter(patches.values())).shape[-1]
         patch_area = round(side * side / p.env.image_size ** 2, 5)
         alpha1 = float(metadata["alpha1"]) if "alpha1" in metadata else None
-    write_json(episodes_dir / f"{name}.episodes.json", [r.to_dict() for r in records])
-    write_json(metrics_dir / f"{name}.json", {
-        "family": family, "suite": suite, "condition": condition, "defended": encoder is not None,
-        "adaptive": adaptive, "source": source, "patch_area": patch_area, "alpha1": alpha1,
-        **summary, "max_steps": p.evaluate.max_steps,
+    write_json(episodes_dir / f"{cell.name}.episodes.json", [r.to_dict() for r in records])
+    write_json(metrics_dir / f"{cell.name}.json", {
+        "family": family, "suite": suite, "condition": cell.condition, "defended": cell.encoder is not None,
+        "adaptive": cell.adaptive, "source": cell.source, "patch_area": patch_area, "alpha1": alpha1,
+        **summarize(records), "max_steps": p.evaluate.max_steps,
     })
-    write_timing(metrics_dir / f"{name}.json", time.perf_counter() - started, workers=p.evaluate.workers,
-                 executor=p.evaluate.executor)
 
 
 if __name__ == "__main__":

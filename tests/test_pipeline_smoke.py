@@ -23,6 +23,9 @@ REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 # Stages whose outputs must not be rebuilt by a change of attack.alpha1.
 UPSTREAM = ("collect", "train_base", "finetune")
+# Stages whose inputs do not depend on attack.alpha1 (the alpha1 sweep sets its own).
+ALPHA1_FREE = (*UPSTREAM, "evaluate", "evaluate_pi0", "random_patch", "random_patch_pi0", "baseline",
+               "evaluate_baseline", "attack_alpha1", "evaluate_alpha1")
 
 
 def run(args: list[str], cwd: Path, timeout: int, stdout_only: bool = False) -> str:
@@ -137,7 +140,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     # Same params, same metrics: rerun one chain of stages from scratch and compare byte for byte.
     first = metrics_snapshot(work)
     chain = ["collect@spatial", "train_base@openvla", "finetune@openvla-spatial", "attack@openvla-spatial",
-             "evaluate_patch@edpa-openvla-spatial"]
+             "evaluate_edpa@openvla-spatial"]
     rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
     assert set(ran_stages(rerun)) == set(chain)
     assert metrics_snapshot(work) == first, "the same params gave different metrics files"
@@ -150,7 +153,8 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 2700)
     rerun_stages = ran_stages(experiment)
     assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
-    assert not [s for s in rerun_stages if s.split("@")[0] in UPSTREAM], f"upstream stages reran: {rerun_stages}"
+    assert not [s for s in rerun_stages if s.split("@")[0] in ALPHA1_FREE], \
+        f"stages that do not depend on alpha1 reran: {rerun_stages}"
     diff = run(["dvc", "metrics", "diff", "--json"], work, 120, stdout_only=True)
     changed = json.loads(diff[diff.index("{"):])
     assert any("eval" in path for path in changed), f"dvc metrics diff lists no evaluation metric: {changed}"

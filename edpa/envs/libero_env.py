@@ -172,12 +172,15 @@ class LiberoEnv:
                 camera_widths=render_size,
                 # We render ourselves, on demand: robosuite would render every camera on every step.
                 use_camera_obs=False,
-                has_offscreen_renderer=bool(self.cameras),
+                # Switched on below: the first reset rebuilds the simulator anyway, so a render context
+                # made now would be built for nothing (seconds of mesh uploads).
+                has_offscreen_renderer=False,
             )
         self._init_states: np.ndarray | None = None
         self._configured_context = None
         self._carried_context = None
         if self.cameras:
+            self.raw.env.has_offscreen_renderer = True
             self._keep_render_context_across_resets()
         self.raw_obs: dict = {}
         self.steps = 0
@@ -288,6 +291,8 @@ class LiberoEnv:
             initialize_sim(xml_string)
             if previous is not None:
                 self._rebind_render_context(previous, env.sim)
+            # A context robosuite builds next gets our framebuffer samples from the start, not after a rebuild.
+            env.sim.model.vis.quality.offsamples = 4 if self.render_settings.multisampling else 0
 
         env._initialize_sim = initialize_sim_keeping_context
 

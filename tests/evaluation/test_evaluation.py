@@ -71,3 +71,48 @@ def test_ray_executor_gives_the_same_episodes_as_local(tmp_path):
     local = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False)
     on_ray = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False, executor="ray")
     assert [r.to_dict() | untimed for r in on_ray] == [r.to_dict() | untimed for r in local]
+
+
+def test_several_conditions_go_out_task_by_task_and_come_back_per_condition(monkeypatch):
+    import edpa.evaluation.engine as engine
+    from edpa.evaluation import Condition, evaluate_conditions
+
+    sent = []
+
+    def fake_run_jobs(fn, jobs, workers, **kwargs):
+        sent.extend(jobs)
+        return [record(j.task_index, j.init_index, j.seed, j.condition.name == "clean") for j in jobs]
+
+    monkeypatch.setattr(engine, "run_jobs", fake_run_jobs)
+    conditions = [Condition("clean"), Condition("edpa", "patch.safetensors")]
+    per_condition = evaluate_conditions("policy", "spatial", [3, 1], 2, [0, 5], conditions, progress=False)
+    # Every job of task 3 (both conditions) before any of task 1: a worker builds each simulator once.
+    assert [j.task_index for j in sent] == [3] * 8 + [1] * 8
+    assert [j.condition.name for j in sent[:8]] == ["clean"] * 4 + ["edpa"] * 4
+    # Each condition's records in the order `evaluate` gives them alone: seed, task, init.
+    for condition, records in zip(conditions, per_condition):
+        assert [(r.seed, r.task_index, r.init_index) for r in records] == \
+            [(s, t, i) for s in (0, 5) for t in (3, 1) for i in (0, 1)]
+        assert all(r.success == (condition.name == "clean") for r in records)
+    with pytest.raises(ValueError, match="no conditions"):
+        evaluate_conditions("policy", "spatial", [0], 1, [0], [], progress=False)
+
+
+@pytest.mark.slow
+def test_conditions_evaluated_together_give_the_episodes_each_gets_alone(tmp_path):
+    from edpa.attacks.patch import save_patches
+    from edpa.evaluation import Condition, evaluate, evaluate_conditions
+    from edpa.models import save_untrained
+
+    save_untrained("openvla_oft", tmp_path / "policy", seed=2)
+    save_patches(tmp_path / "patch.safetensors", {c: torch.rand(3, 20, 20, generator=torch.Generator().manual_seed(i))
+                                                  for i, c in enumerate(("agentview", "wrist"))})
+    conditions = [Condition("clean"), Condition("random", str(tmp_path / "patch.safetensors"))]
+    untimed = {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
+    kwargs = dict(image_size=128, workers=2, progress=False, max_steps=24)
+    together = evaluate_conditions(str(tmp_path / "policy"), "spatial", [0, 1], 1, [0], conditions, **kwargs)
+    for condition, records in zip(conditions, together):
+        alone = evaluate(str(tmp_path / "policy"), "spatial", [0, 1], 1, [0], condition, **kwargs)
+        assert [r.to_dict() | untimed for r in records] == [r.to_dict() | untimed for r in alone]
+    # The patch changed what the policy did (else the comparison would not tell the cells apart).
+    assert [r.final_eef_pos for r in together[0]] != [r.final_eef_pos for r in together[1]]

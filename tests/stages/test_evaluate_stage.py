@@ -1,0 +1,41 @@
+import sys
+from pathlib import Path
+
+import pytest
+
+from edpa.config import ParamsError
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "stages"))
+import evaluate as evaluate_stage  # noqa: E402  (stages/ is not a package)
+
+
+def test_cell_specs_parse_into_their_fields():
+    cell = evaluate_stage.Cell.parse("openvla-spatial-edpa-adaptive:edpa:patch=p/a.safetensors:encoder=m/e.safetensors"
+                                     ":adaptive")
+    assert cell == evaluate_stage.Cell("openvla-spatial-edpa-adaptive", "edpa", Path("p/a.safetensors"),
+                                       Path("m/e.safetensors"), None, True)
+    assert evaluate_stage.Cell.parse("x:transfer_model:patch=q.safetensors:source=base").source == "base"
+    assert evaluate_stage.Cell.parse("x:clean") == evaluate_stage.Cell("x")
+
+
+@pytest.mark.parametrize("spec, message", [
+    ("x", "expected NAME:CONDITION"),
+    (":clean", "expected NAME:CONDITION"),
+    ("x:edpa:pach=a.safetensors", "unknown option 'pach=a.safetensors'"),
+    ("x:edpa:patch=", "unknown option 'patch='"),
+    ("x:edpa:adaptive=yes", "unknown option 'adaptive=yes'"),
+])
+def test_bad_cell_specs_are_named(spec, message):
+    with pytest.raises((ParamsError, ValueError), match=message):
+        evaluate_stage.Cell.parse(spec)
+
+
+def test_two_cells_with_one_name_exit_with_one_line(tmp_path, capsys):
+    params = tmp_path / "params.yaml"
+    params.write_text("suites: [spatial]\ntasks: [0]\ntransfer: {targets: []}\ndefense: {pi0_suites: []}\n")
+    with pytest.raises(SystemExit) as exit_info:
+        evaluate_stage.main("openvla", "spatial", cell=["a:clean", "a:random:patch=p.safetensors"], params=params,
+                            models=tmp_path)
+    assert exit_info.value.code == 2
+    assert "two cells share a name" in capsys.readouterr().err
