@@ -116,16 +116,21 @@ stages:
           y: loss
 
   # ---------------------------------------------------------------- attacks (EDPA: E_v and E_t only)
+  # EDPA against each victim and, on the same frames in the same process, against the family's base model
+  # (the cross-model transfer patch, evaluated on the fine-tune).
   attack:
     matrix:
       family: [openvla, openvla_oft]
       suite: ${suites}
-    cmd: python stages/attack.py ${item.family} ${item.suite} --name edpa-${item.family}-${item.suite}
+    cmd: >-
+      python stages/attack.py ${item.family} ${item.suite} --name edpa-${item.family}-${item.suite}
+      --base-name edpa-base-${item.family}-${item.suite}
     deps:
       - stages/attack.py
       - edpa/attacks
       - data/demos/${item.suite}
       - models/victims/${item.family}-${item.suite}
+      - models/base/${item.family}
     params:
       - tasks
       - env.image_size
@@ -134,20 +139,23 @@ stages:
     outs:
       - patches/edpa-${item.family}-${item.suite}.safetensors
       - patches/edpa-${item.family}-${item.suite}.agentview.png
+      - patches/edpa-base-${item.family}-${item.suite}.safetensors
     metrics:
       - reports/metrics/attack/edpa-${item.family}-${item.suite}.json: {cache: false}
+      - reports/metrics/attack/edpa-base-${item.family}-${item.suite}.json: {cache: false}
     plots:
       - reports/plots/attack/edpa-${item.family}-${item.suite}.csv: {cache: false, x: step, y: objective}
 
   attack_pi0:
     matrix:
       suite: ${suites}
-    cmd: python stages/attack.py pi0 ${item.suite} --name edpa-pi0-${item.suite}
+    cmd: python stages/attack.py pi0 ${item.suite} --name edpa-pi0-${item.suite} --base-name edpa-base-pi0-${item.suite}
     deps:
       - stages/attack.py
       - edpa/attacks
       - data/demos/${item.suite}
       - models/victims/pi0-all
+      - models/base/pi0
     params:
       - tasks
       - env.image_size
@@ -156,31 +164,12 @@ stages:
     outs:
       - patches/edpa-pi0-${item.suite}.safetensors
       - patches/edpa-pi0-${item.suite}.agentview.png
+      - patches/edpa-base-pi0-${item.suite}.safetensors
     metrics:
       - reports/metrics/attack/edpa-pi0-${item.suite}.json: {cache: false}
+      - reports/metrics/attack/edpa-base-pi0-${item.suite}.json: {cache: false}
     plots:
       - reports/plots/attack/edpa-pi0-${item.suite}.csv: {cache: false, x: step, y: objective}
-
-  # Cross-model transfer: EDPA on the base model (with the suite's frames), evaluated on the fine-tune.
-  attack_base:
-    matrix:
-      family: ${train.families}
-      suite: ${suites}
-    cmd: python stages/attack.py ${item.family} ${item.suite} --victim base --name edpa-base-${item.family}-${item.suite}
-    deps:
-      - stages/attack.py
-      - edpa/attacks
-      - data/demos/${item.suite}
-      - models/base/${item.family}
-    params:
-      - tasks
-      - env.image_size
-      - train.threads
-      - attack
-    outs:
-      - patches/edpa-base-${item.family}-${item.suite}.safetensors
-    metrics:
-      - reports/metrics/attack/edpa-base-${item.family}-${item.suite}.json: {cache: false}
 
   baseline:
     matrix:
@@ -242,11 +231,12 @@ stages:
     matrix:
       family: ${defense.families}
       suite: ${suites}
-    cmd: python stages/defend.py ${item.family} ${item.suite}
+    cmd: python stages/defend.py ${item.family} ${item.suite} --adaptive-name adaptive-${item.family}-${item.suite}
     deps:
       - stages/defend.py
+      - stages/attack.py
       - edpa/defense
-      - edpa/attacks/edpa.py
+      - edpa/attacks
       - data/demos/${item.suite}
       - models/victims/${item.family}-${item.suite}
     params:
@@ -257,41 +247,23 @@ stages:
       - defense
     outs:
       - models/defended/${item.family}-${item.suite}
-    metrics:
-      - reports/metrics/defense/${item.family}-${item.suite}.json: {cache: false}
-    plots:
-      - reports/plots/defense/${item.family}-${item.suite}.csv: {cache: false, x: iteration, y: loss}
-
-  attack_adaptive:
-    matrix:
-      family: ${defense.families}
-      suite: ${suites}
-    cmd: python stages/attack.py ${item.family} ${item.suite} --defended --name adaptive-${item.family}-${item.suite}
-    deps:
-      - stages/attack.py
-      - edpa/attacks
-      - data/demos/${item.suite}
-      - models/victims/${item.family}-${item.suite}
-      - models/defended/${item.family}-${item.suite}
-    params:
-      - tasks
-      - env.image_size
-      - train.threads
-      - attack
-    outs:
       - patches/adaptive-${item.family}-${item.suite}.safetensors
     metrics:
+      - reports/metrics/defense/${item.family}-${item.suite}.json: {cache: false}
       - reports/metrics/attack/adaptive-${item.family}-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/defense/${item.family}-${item.suite}.csv: {cache: false, x: iteration, y: loss}
 
   # pi0 has one victim for all suites (pi0-all); it is defended per suite, on that suite's demos.
   defend_pi0:
     matrix:
       suite: ${defense.pi0_suites}
-    cmd: python stages/defend.py pi0 ${item.suite}
+    cmd: python stages/defend.py pi0 ${item.suite} --adaptive-name adaptive-pi0-${item.suite}
     deps:
       - stages/defend.py
+      - stages/attack.py
       - edpa/defense
-      - edpa/attacks/edpa.py
+      - edpa/attacks
       - data/demos/${item.suite}
       - models/victims/pi0-all
     params:
@@ -302,30 +274,12 @@ stages:
       - defense
     outs:
       - models/defended/pi0-${item.suite}
-    metrics:
-      - reports/metrics/defense/pi0-${item.suite}.json: {cache: false}
-    plots:
-      - reports/plots/defense/pi0-${item.suite}.csv: {cache: false, x: iteration, y: loss}
-
-  attack_adaptive_pi0:
-    matrix:
-      suite: ${defense.pi0_suites}
-    cmd: python stages/attack.py pi0 ${item.suite} --defended --name adaptive-pi0-${item.suite}
-    deps:
-      - stages/attack.py
-      - edpa/attacks
-      - data/demos/${item.suite}
-      - models/victims/pi0-all
-      - models/defended/pi0-${item.suite}
-    params:
-      - tasks
-      - env.image_size
-      - train.threads
-      - attack
-    outs:
       - patches/adaptive-pi0-${item.suite}.safetensors
     metrics:
+      - reports/metrics/defense/pi0-${item.suite}.json: {cache: false}
       - reports/metrics/attack/adaptive-pi0-${item.suite}.json: {cache: false}
+    plots:
+      - reports/plots/defense/pi0-${item.suite}.csv: {cache: false, x: iteration, y: loss}
 
   # ---------------------------------------------------------------- evaluations (one metrics file per cell)
   # One pass per victim and suite evaluates several cells (conditions): a pass builds each task's simulators

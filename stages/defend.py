@@ -1,11 +1,12 @@
 """Stage defend@<family>-<suite>: adversarial fine-tuning of the victim's visual encoder (Algorithm 1).
 
-    python stages/defend.py <family> <suite>
+    python stages/defend.py <family> <suite> [--adaptive-name N]
 
 Starts from the fine-tuned victim's encoder, keeps a frozen copy, and alternates K EDPA steps on a running
 patch (re-initialised every phi iterations) with one Adam step on the encoder (projector and backbone frozen,
 so the encoder drops into the victim unchanged). Outputs models/defended/<family>-<suite>/encoder.safetensors
-and reports/plots/defense/<family>-<suite>.csv.
+and reports/plots/defense/<family>-<suite>.csv. `--adaptive-name` then runs the adaptive attack in the same
+process: EDPA regenerated against the defended encoder (patches/<name>.safetensors).
 """
 
 from __future__ import annotations
@@ -17,15 +18,21 @@ import torch
 import typer
 
 from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
+from edpa.attacks.pool import FramePool
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
 from edpa.io import write_json
 
 
 @one_line_errors
-def main(family: str, suite: str, params: Path = Path("params.yaml"), demos: Path = Path("data/demos"),
+def main(family: str, suite: str, adaptive_name: str | None = typer.Option(
+             None, help="then regenerate EDPA against the defended encoder (the adaptive attack), saved as "
+                        "patches/<name>"),
+         params: Path = Path("params.yaml"), demos: Path = Path("data/demos"),
          models: Path = Path("models"), plots_dir: Path = Path("reports/plots/defense"),
-         metrics_dir: Path = Path("reports/metrics/defense")) -> None:
+         metrics_dir: Path = Path("reports/metrics/defense"), patches: Path = Path("patches"),
+         attack_plots_dir: Path = Path("reports/plots/attack"),
+         attack_metrics_dir: Path = Path("reports/metrics/attack")) -> None:
     from edpa.defense import AdversarialFinetune, save_encoder
     from edpa.models import load_policy
 
@@ -52,6 +59,11 @@ def main(family: str, suite: str, params: Path = Path("params.yaml"), demos: Pat
         "trainable": d.trainable, "final_loss": result.history[-1].get("loss") if result.history else None,
     })
     write_timing(metrics_dir / f"{family}-{suite}.json", time.perf_counter() - started)
+    if adaptive_name is not None:
+        from attack import PatchOutputs, make_patch
+
+        make_patch(p, a, models, demos, PatchOutputs(patches, attack_plots_dir, attack_metrics_dir), family, suite,
+                   "finetuned", True, adaptive_name, pool=FramePool.from_demo_dataset(frames))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,68 @@
+import json
+import sys
+from pathlib import Path
+
+import torch
+
+from demo_fakes import make_episode
+from edpa.attacks.patch import load_patches
+from edpa.data import demo_path, write_demo_file
+from edpa.defense import load_encoder
+from edpa.envs import get_task
+from edpa.models import load_policy, save_untrained
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "stages"))
+import attack as attack_stage  # noqa: E402  (stages/ is not a package)
+import defend as defend_stage  # noqa: E402
+
+TINY = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
+        "backbone_width": 16, "backbone_depth": 1, "backbone_heads": 2, "backbone_kv_heads": 2,
+        "backbone_mlp_width": 32, "random_shift_pixels": 0}
+
+
+def workspace(tmp_path):
+    task = get_task("spatial", 0)
+    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), [make_episode(4, 16, s) for s in range(2)],
+                    instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
+                    env_kwargs={}, provenance={})
+    save_untrained("openvla_oft", tmp_path / "models/victims/openvla_oft-spatial", seed=0, config=TINY)
+    base = save_untrained("openvla_oft", tmp_path / "models/base/openvla_oft", seed=1, config=TINY)
+    # Initialisation is seeded by the config: make the base a different model from the victim.
+    policy = load_policy(base)
+    with torch.no_grad():
+        for parameter in policy.parameters():
+            parameter.add_(torch.randn(parameter.shape, generator=torch.Generator().manual_seed(3)))
+    policy.save(base)
+    params = tmp_path / "params.yaml"
+    params.write_text("suites: [spatial]\ntasks: [0]\nenv: {image_size: 16, render_size: 16}\ntrain: {threads: 1}\n"
+                      "transfer: {targets: []}\ndefense: {pi0_suites: [], iterations: 2, batch_size: 2}\n"
+                      "attack: {iterations: 2, batch_size: 2, area_fraction: 0.1}\n")
+    dirs = {"params": params, "demos": tmp_path / "demos", "models": tmp_path / "models"}
+    return dirs
+
+
+def test_attack_stage_also_attacks_the_base_model_on_the_same_frames(tmp_path):
+    dirs = workspace(tmp_path)
+    attack_stage.main("openvla_oft", "spatial", name="edpa-v", base_name="edpa-b", patches=tmp_path / "patches",
+                      plots_dir=tmp_path / "plots", metrics_dir=tmp_path / "metrics", **dirs)
+    victim, victim_meta = load_patches(tmp_path / "patches/edpa-v.safetensors")
+    base, base_meta = load_patches(tmp_path / "patches/edpa-b.safetensors")
+    assert set(victim) == set(base) == {"agentview", "wrist"}
+    assert (victim_meta["victim"], base_meta["victim"]) == ("finetuned", "base")
+    # Two models, two different patches from the same seed.
+    assert any((victim[c] != base[c]).any() for c in victim)
+    assert json.loads((tmp_path / "metrics/edpa-b.json").read_text())["victim"] == "base"
+
+
+def test_defend_stage_runs_the_adaptive_attack_against_the_encoder_it_wrote(tmp_path):
+    dirs = workspace(tmp_path)
+    defend_stage.main("openvla_oft", "spatial", adaptive_name="adaptive-v", plots_dir=tmp_path / "plots/defense",
+                      metrics_dir=tmp_path / "metrics/defense", patches=tmp_path / "patches",
+                      attack_plots_dir=tmp_path / "plots/attack", attack_metrics_dir=tmp_path / "metrics/attack",
+                      **dirs)
+    state, _ = load_encoder(tmp_path / "models/defended/openvla_oft-spatial/encoder.safetensors")
+    assert state
+    patches, metadata = load_patches(tmp_path / "patches/adaptive-v.safetensors")
+    assert set(patches) == {"agentview", "wrist"} and metadata["defended"] == "True"
+    assert json.loads((tmp_path / "metrics/attack/adaptive-v.json").read_text())["defended"] is True
