@@ -35,9 +35,10 @@ class Cell:
     @classmethod
     def parse(cls, spec: str) -> "Cell":
         """NAME:CONDITION[:patch=FILE][:encoder=FILE][:source=S][:adaptive]"""
-        name, condition, *options = spec.split(":") + ([""] if ":" not in spec else [])
-        if not name or not condition:
+        parts = spec.split(":")
+        if len(parts) < 2 or not parts[0] or not parts[1]:
             raise ParamsError(f"--cell {spec!r}: expected NAME:CONDITION[:patch=FILE][:encoder=FILE][:source=S][:adaptive]")
+        name, condition, *options = parts
         fields: dict = {}
         for option in options:
             key, _, value = option.partition("=")

@@ -87,11 +87,17 @@ def offscene_spotlights(model, data) -> list[int]:
 
 
 def _asset_signature(model) -> tuple:
-    """What a GL render context uploads from a model: meshes, textures, height fields, skins, fonts' sizes."""
+    """What a GL render context uploads from a model: meshes, textures, height fields, skins, buffer sizes.
+
+    Textures are checksummed on every 97th byte: they are ~87 MB in a libero_10 scene, and a checksum of all
+    of them would add ~0.3 s to every reset."""
+    import zlib
+
     raw = model._model
     return (raw.nmesh, raw.nmeshvert, raw.nmeshface, raw.ntex, raw.ntexdata, raw.nhfield, raw.nhfielddata,
-            raw.nskin, raw.nmat, hash(raw.mesh_vert.tobytes()), hash(raw.tex_data.tobytes()),
-            raw.vis.quality.shadowsize, raw.vis.global_.offwidth, raw.vis.global_.offheight)
+            raw.nskin, raw.nmat, zlib.crc32(raw.mesh_vert), zlib.crc32(np.ascontiguousarray(raw.tex_data[::97])),
+            tuple(raw.tex_width), tuple(raw.tex_height), raw.vis.quality.shadowsize, raw.vis.global_.offwidth,
+            raw.vis.global_.offheight)
 
 
 def to_policy_frame(frame: np.ndarray) -> np.ndarray:

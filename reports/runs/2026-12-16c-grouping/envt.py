@@ -1,0 +1,10 @@
+import time; t0=time.perf_counter()
+from edpa.envs.libero_env import LiberoEnv, RenderSettings
+t1=time.perf_counter()
+env = LiberoEnv(("spatial", 0), image_size=64, render_size=64, cameras=("agentview","wrist"))
+t2=time.perf_counter()
+env.reset(init_state_index=0)
+t3=time.perf_counter()
+env.reset(init_state_index=1)
+t4=time.perf_counter()
+print(f"import {t1-t0:.1f} build {t2-t1:.1f} reset1 {t3-t2:.1f} reset2 {t4-t3:.1f}")
