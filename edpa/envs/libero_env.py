@@ -65,6 +65,11 @@ class RenderSettings:
     # six scenes) but the fixed-function pipeline still shades every vertex for it.
     offscene_spotlights: bool = False
 
+    @property
+    def offsamples(self) -> int:
+        """Framebuffer samples (MuJoCo's `vis.quality.offsamples`)."""
+        return 4 if self.multisampling else 0
+
     @classmethod
     def libero_default(cls) -> "RenderSettings":
         return cls(multisampling=True, reflections=True, shadows=True, skybox=True, offscene_spotlights=True)
@@ -185,6 +190,7 @@ class LiberoEnv:
         self._init_states: np.ndarray | None = None
         self._configured_context = None
         self._carried_context = None
+        self._context_assets: tuple | None = None  # `_asset_signature` of the model the context was carried to
         if self.cameras:
             self.raw.env.has_offscreen_renderer = True
             self._keep_render_context_across_resets()
@@ -298,20 +304,20 @@ class LiberoEnv:
             if previous is not None:
                 self._rebind_render_context(previous, env.sim)
             # A context robosuite builds next gets our framebuffer samples from the start, not after a rebuild.
-            env.sim.model.vis.quality.offsamples = 4 if self.render_settings.multisampling else 0
+            env.sim.model.vis.quality.offsamples = self.render_settings.offsamples
 
         env._initialize_sim = initialize_sim_keeping_context
 
     def _rebind_render_context(self, context, sim) -> None:
         import mujoco
 
-        if _asset_signature(context.model) != _asset_signature(sim.model):
+        assets = _asset_signature(sim.model)
+        # The previous model's signature was taken when the context was carried to it.
+        if (self._context_assets or _asset_signature(context.model)) != assets:
             # Not the same scene after all: robosuite builds a fresh context for it.
-            context.gl_ctx.make_current()
-            context.con.free()
-            context.gl_ctx.free()
-            self._configured_context = None
+            self._free_render_context(context)
             return
+        self._context_assets = assets
         context.sim = sim
         context.model = sim.model
         context.data = sim.data
@@ -339,12 +345,16 @@ class LiberoEnv:
         context = self._render_context()
         if context is None:
             return
+        self._free_render_context(context)
+        # A freed context must not be drawn with (or carried over to the next simulator).
+        self.raw.env.sim._render_context_offscreen = None
+
+    def _free_render_context(self, context) -> None:
         context.gl_ctx.make_current()
         context.con.free()
         context.gl_ctx.free()
-        # A freed context must not be drawn with (or carried over to the next simulator).
-        self.raw.env.sim._render_context_offscreen = None
         self._configured_context = None
+        self._context_assets = None
 
     def _apply_render_settings(self) -> None:
         import mujoco
@@ -354,7 +364,7 @@ class LiberoEnv:
             return
         # LIBERO rebuilds the simulator (and its render context) on every reset.
         settings = self.render_settings
-        offsamples = 4 if settings.multisampling else 0
+        offsamples = settings.offsamples
         context.model.vis.quality.offsamples = offsamples
         if context.con.offSamples != offsamples:
             # Multisampling is baked into the GL framebuffer: rebuild it (once: the context outlives resets).

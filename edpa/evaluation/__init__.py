@@ -6,6 +6,6 @@ from edpa.evaluation.reliance import input_reliance
 from edpa.evaluation.engine import EvalJob, evaluate, evaluate_conditions, run_eval_job, summarize
 from edpa.evaluation.rollout import EpisodeRecord, observation_to_batch, run_policy_episode
 
-__all__ = ["Condition", "PatchPaster", "load_condition", "EvalJob", "evaluate", "evaluate_conditions", "run_eval_job", "summarize",
-           "input_reliance", "PairedComparison", "compare_paired", "exact_mcnemar",
+__all__ = ["Condition", "PatchPaster", "load_condition", "EvalJob", "evaluate", "evaluate_conditions",
+           "run_eval_job", "summarize", "input_reliance", "PairedComparison", "compare_paired", "exact_mcnemar",
            "EpisodeRecord", "observation_to_batch", "run_policy_episode"]
