@@ -187,6 +187,7 @@ stages:
       - train.threads
       - attack.area_fraction
       - attack.seed
+      - attack.device
       - baselines
     outs:
       - patches/${item.method}-openvla-${item.suite}.safetensors

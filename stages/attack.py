@@ -20,6 +20,7 @@ import torch
 import typer
 
 from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
+from edpa.attacks.base import resolve_device
 from edpa.attacks.edpa import EDPA
 from edpa.attacks.patch import save_patches
 from edpa.attacks.pool import FramePool
@@ -73,7 +74,7 @@ def make_patch(p, a, models: Path, demos: Path, outputs: PatchOutputs, family: s
                defended: bool, name: str, pool: FramePool | None = None) -> FramePool:
     """One EDPA patch per camera against one victim, written as <name>.safetensors (+ PNGs), its curves and
     metrics. Returns the frame pool, which another attack on the same suite's frames may reuse."""
-    device = a.device if a.device == "cpu" or torch.cuda.is_available() else "cpu"
+    device = resolve_device(a.device)
     torch.set_num_threads(p.train.threads)
     policy = load_victim(models, family, suite, victim, defended).to(device)
     for parameter in policy.parameters():

@@ -16,6 +16,7 @@ import torch
 import typer
 
 from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
+from edpa.attacks.base import resolve_device
 from edpa.attacks.patch import save_patches
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
@@ -36,7 +37,8 @@ def main(method: str, suite: str, name: str = typer.Option(...), family: str = "
     if method not in ("random", "uada", "upa"):
         raise ParamsError(f"unknown baseline {method!r}; allowed: random, uada, upa")
     torch.set_num_threads(p.train.threads)
-    policy = load_policy(victim_dir(models, family, suite)).eval()
+    device = resolve_device(p.attack.device)
+    policy = load_policy(victim_dir(models, family, suite)).eval().to(device)
     started = time.perf_counter()
     if method == "random":
         size = p.env.image_size
@@ -49,7 +51,8 @@ def main(method: str, suite: str, name: str = typer.Option(...), family: str = "
         attack_class = {"uada": UADA, "upa": UPA}[method]
         attack = attack_class(policy, cameras=policy.cameras, lr=w.lr, warmup_steps=w.warmup_steps,
                               iterations=w.iterations, inner_steps=w.inner_steps, batch_size=w.batch_size,
-                              area_fraction=p.attack.area_fraction, geometry=w.geometry, seed=p.attack.seed)
+                              area_fraction=p.attack.area_fraction, geometry=w.geometry, seed=p.attack.seed,
+                              device=device)
         frames = DemoDataset(demo_files(demos, [suite], p.tasks), cameras=tuple(policy.cameras), chunk=policy.chunk,
                              image_size=p.env.image_size)
         result = attack.generate(frames.sampler(w.batch_size))

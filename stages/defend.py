@@ -18,6 +18,7 @@ import torch
 import typer
 
 from _common import demo_files, load_params, one_line_errors, victim_dir, write_history_csv, write_timing
+from edpa.attacks.base import resolve_device
 from edpa.attacks.pool import FramePool
 from edpa.data import DemoDataset
 from edpa.envs import check_suite
@@ -39,7 +40,7 @@ def main(family: str, suite: str, adaptive_name: str | None = typer.Option(
     p = load_params(params)
     check_suite(suite)
     d, a = p.defense, p.attack
-    device = a.device if a.device == "cpu" or torch.cuda.is_available() else "cpu"
+    device = resolve_device(a.device)
     torch.set_num_threads(p.train.threads)
     policy = load_policy(victim_dir(models, family, suite)).to(device)
     frames = DemoDataset(demo_files(demos, [suite], p.tasks), cameras=tuple(policy.cameras), chunk=1,

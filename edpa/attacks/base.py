@@ -71,6 +71,17 @@ class AttackResult:
     metadata: dict[str, str] = field(default_factory=dict)
 
 
+def resolve_device(requested: str) -> torch.device:
+    """The device an attack or the defense runs on: ``requested`` ("cpu" or "cuda") when it is present, else the
+    CPU with a one-line notice on stderr, so that one params file serves a GPU machine and a CPU one."""
+    if requested == "cuda" and not torch.cuda.is_available():
+        import sys
+
+        print("device: cuda requested but torch sees no CUDA device; running on cpu", file=sys.stderr)
+        return torch.device("cpu")
+    return torch.device(requested)
+
+
 def derive_seed(seed: int, tag: str) -> int:
     """A 63-bit seed for one random stream (``tag``) derived from the user's ``seed``.
 
