@@ -14,6 +14,7 @@ from edpa.models import load_policy, save_untrained
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "stages"))
 import attack as attack_stage  # noqa: E402  (stages/ is not a package)
+import baseline as baseline_stage  # noqa: E402
 import defend as defend_stage  # noqa: E402
 
 TINY = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
@@ -66,3 +67,19 @@ def test_defend_stage_runs_the_adaptive_attack_against_the_encoder_it_wrote(tmp_
     patches, metadata = load_patches(tmp_path / "patches/adaptive-v.safetensors")
     assert set(patches) == {"agentview", "wrist"} and metadata["defended"] == "True"
     assert json.loads((tmp_path / "metrics/attack/adaptive-v.json").read_text())["defended"] is True
+
+
+def test_baseline_stage_writes_a_white_box_patch_per_camera_and_says_when_cuda_is_absent(tmp_path, monkeypatch,
+                                                                                          capsys):
+    dirs = workspace(tmp_path)
+    save_untrained("openvla", tmp_path / "models/victims/openvla-spatial", seed=0, config={**TINY, "wrist_camera": True})
+    params = dirs["params"]
+    params.write_text(params.read_text().replace("area_fraction: 0.1}", "area_fraction: 0.1, device: cuda}")
+                      + "baselines: {uada: {iterations: 2, inner_steps: 1, batch_size: 2}}\n")
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    baseline_stage.main("uada", "spatial", name="uada-v", patches=tmp_path / "patches", plots_dir=tmp_path / "plots",
+                        metrics_dir=tmp_path / "metrics", **dirs)
+    patches, metadata = load_patches(tmp_path / "patches/uada-v.safetensors")
+    assert set(patches) == {"agentview", "wrist"}
+    assert (metadata["family"], metadata["suite"]) == ("openvla", "spatial")
+    assert "running on cpu" in capsys.readouterr().err
