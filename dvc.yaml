@@ -99,7 +99,7 @@ stages:
       - suites
       - tasks
       - env.image_size
-      - train.finetune
+      - train.finetune_all
       - train.seed
       - train.threads
       - train.log_every

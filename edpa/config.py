@@ -151,6 +151,9 @@ class TrainParams:
     families: list[str] = field(default_factory=lambda: list(FAMILIES))
     base: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=2000))
     finetune: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=1000, lr=1e-4))
+    # The one fine-tune on every suite (pi0's, as the paper's pi0): its own budget, because the same steps spread
+    # over four suites give each suite a quarter of a per-suite victim's samples.
+    finetune_all: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=4000, lr=1e-4))
     seed: int = 0
     threads: int = 2  # torch threads; training runs alone, so it takes both cores
     log_every: int = 50

@@ -38,7 +38,10 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
     torch.set_num_threads(p.train.threads)
     name = family if kind == "base" else f"{family}-{suite}"
     out_dir = models / ("base" if kind == "base" else "victims") / name
-    optimization = p.train.base if kind == "base" else p.train.finetune
+    if kind == "base":
+        optimization = p.train.base
+    else:
+        optimization = p.train.finetune_all if suite == "all" else p.train.finetune
 
     if kind == "base":
         policy = make_model(family, p.model_config(family))
