@@ -35,9 +35,9 @@ train:
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4
     warmup_steps: 50
-  finetune_all:            # pi0's one fine-tune on every suite: 1800 steps gave 10/30 clean on spatial (a quarter
-    steps: 7200            # of a per-suite victim's samples per suite); 7200 gives each suite a per-suite
-    batch_size: 32         # victim's samples, ~58 min here
+  finetune_all:            # pi0's one fine-tune on every suite: 1800 steps (a quarter of a per-suite victim's samples
+    steps: 7200            # per suite) gave 10/30 clean on spatial; 7200 gave 20/30 (evaluate_pi0@spatial, session
+    batch_size: 32         # 12), in 50.6 min here
     lr: 3.0e-4
     warmup_steps: 50
   seed: 0
