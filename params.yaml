@@ -30,7 +30,7 @@ train:
     batch_size: 32
     lr: 3.0e-4
     warmup_steps: 100
-  finetune:                # one suite's demos (pi0: all suites), starting from the base
+  finetune:                # one suite's demos, starting from the base (pi0's all-suite one: finetune_all)
     steps: 1800            # 600 steps at lr 1e-4: openvla_oft 5/30 clean on spatial; 1800 at 3e-4: 25/30
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4

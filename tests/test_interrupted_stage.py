@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 
 STAGE = """
-import os, sys, time
+import os, time
 from pathlib import Path
 from edpa.io import atomic_path
 with atomic_path("out") as tmp:
@@ -31,9 +31,9 @@ with atomic_path("out") as tmp:
 """
 
 
-def dvc(args, cwd, env, **kwargs):
+def dvc(args, cwd, env):
     return subprocess.run([str(VENV_BIN / "dvc"), *args], cwd=cwd, env=env, capture_output=True, text=True,
-                          timeout=300, **kwargs)
+                          timeout=300)
 
 
 @pytest.mark.slow
