@@ -7,6 +7,11 @@ The machine's speed drifts (physics per control step has ranged 50-70 ms on the 
 phase followed by one 2-worker phase can compare two different machines. `--rounds N` interleaves N rounds,
 alternating which setting goes first, and reports the best rate of each setting plus every round's own ratio.
 
+Both settings run their episodes in freshly spawned processes: `evaluate` with one worker runs inline, and this
+long-lived benchmark process measured slower physics (72.7 vs 62.2 ms per step) than a fresh worker, which made
+the 2-worker speedup look better than it is. So the 1-worker phase is one spawned process running `evaluate`
+inline, timed from the parent like the 2-worker pool (process start and imports included in both).
+
     python benchmarks/rollout_throughput.py --suite spatial --episodes 8 --rounds 3
 """
 
@@ -14,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import os
 import platform
 import tempfile
@@ -25,10 +31,25 @@ from edpa.evaluation import evaluate
 from edpa.models import FAMILIES, save_untrained
 
 
+def _run_episodes(policy_dir: Path, args: argparse.Namespace, workers: int) -> list:
+    return evaluate(str(policy_dir), args.suite, [0], args.episodes, [0], workers=workers,
+                    image_size=args.image_size, render_size=args.render_size, progress=False)
+
+
+def _run_episodes_in_fresh_process(policy_dir: Path, args: argparse.Namespace) -> list:
+    from edpa.executors import _init_worker  # the same per-process settings as a pool worker
+
+    _init_worker()
+    return _run_episodes(policy_dir, args, workers=1)
+
+
 def _timed_phase(policy_dir: Path, args: argparse.Namespace, workers: int) -> dict:
     start = time.perf_counter()
-    records = evaluate(str(policy_dir), args.suite, [0], args.episodes, [0], workers=workers,
-                       image_size=args.image_size, render_size=args.render_size, progress=False)
+    if workers == 1:
+        with multiprocessing.get_context("spawn").Pool(1) as pool:
+            records = pool.apply(_run_episodes_in_fresh_process, (policy_dir, args))
+    else:
+        records = _run_episodes(policy_dir, args, workers)
     minutes = (time.perf_counter() - start) / 60
     return {
         "episodes_per_min": len(records) / minutes,
