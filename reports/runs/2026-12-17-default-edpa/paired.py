@@ -14,7 +14,7 @@ PAIRS = [("edpa", "random"), ("edpa", "clean"), ("random", "clean"), ("transfer_
          ("clean-defended", "clean")]
 
 print("victim | A | B | episodes | FR A | FR B | only A fails | only B fails | p (exact McNemar)")
-for victim in sorted({p.name.split("-")[0] + "-" + p.name.split("-")[1] for p in EVAL.glob("*.episodes.json")}):
+for victim in sorted({"-".join(p.name.split("-")[:2]) for p in EVAL.glob("*.episodes.json")}):
     for a, b in PAIRS:
         fa, fb = EVAL / f"{victim}-{a}.episodes.json", EVAL / f"{victim}-{b}.episodes.json"
         if fa.is_file() and fb.is_file():
