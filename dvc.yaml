@@ -56,7 +56,7 @@ stages:
 
   finetune:
     matrix:
-      family: [openvla, openvla_oft]
+      family: [openvla_oft]
       suite: ${suites}
     cmd: python stages/train.py finetune ${item.family} ${item.suite}
     deps:
@@ -84,6 +84,37 @@ stages:
           cache: false
           x: step
           y: loss
+
+  # openvla's per-suite fine-tunes have their own recipe (train.finetune_openvla).
+  finetune_openvla:
+    foreach: ${suites}
+    do:
+      cmd: python stages/train.py finetune openvla ${item}
+      deps:
+        - stages/train.py
+        - edpa/models
+        - edpa/evaluation/reliance.py
+        - edpa/data/dataset.py
+        - data/demos/${item}
+        - models/base/openvla
+      params:
+        - tasks
+        - env.image_size
+        - train.finetune_openvla
+        - train.seed
+        - train.threads
+        - train.log_every
+        - train.augment
+      outs:
+        - models/victims/openvla-${item}
+      metrics:
+        - reports/metrics/train/finetune-openvla-${item}.json:
+            cache: false
+      plots:
+        - reports/plots/train/finetune-openvla-${item}.csv:
+            cache: false
+            x: step
+            y: loss
 
   # pi0 is fine-tuned once on all suites, as the paper's pi0.
   finetune_pi0:

@@ -35,6 +35,11 @@ train:
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4
     warmup_steps: 50
+  finetune_openvla:        # openvla's per-suite fine-tune: train.finetune's 1800 steps gave it 7/30 clean on spatial
+    steps: 5400            # (openvla_oft 25/30); three times the steps, as pi0's 1800 -> 7200 took it 10/30 -> 20/30
+    batch_size: 32
+    lr: 3.0e-4
+    warmup_steps: 50
   finetune_all:            # pi0's one fine-tune on every suite: 1800 steps (a quarter of a per-suite victim's samples
     steps: 7200            # per suite) gave 10/30 clean on spatial; 7200 gave 20/30 (evaluate_pi0@spatial, session
     batch_size: 32         # 12), in 50.6 min here

@@ -154,6 +154,9 @@ class TrainParams:
     # The one fine-tune on every suite (pi0's, as the paper's pi0): its own budget, because the same steps spread
     # over four suites give each suite a quarter of a per-suite victim's samples.
     finetune_all: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=4000, lr=1e-4))
+    # The openvla family's per-suite fine-tune: its own budget, because one action per step predicted as 256-way
+    # token classes learns more slowly than the chunked families' regression (same recipe: 23% vs 83% clean).
+    finetune_openvla: OptimizationParams = field(default_factory=lambda: OptimizationParams(steps=1000, lr=1e-4))
     seed: int = 0
     threads: int = 2  # torch threads; training runs alone, so it takes both cores
     log_every: int = 50

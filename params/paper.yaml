@@ -24,6 +24,7 @@ train:
   families: [openvla, openvla_oft, pi0]
   base: {steps: 20000, batch_size: 32, lr: 3.0e-4, warmup_steps: 500}
   finetune: {steps: 10000, batch_size: 32, lr: 1.0e-4, warmup_steps: 200}
+  finetune_openvla: {steps: 10000, batch_size: 32, lr: 1.0e-4, warmup_steps: 200}
   finetune_all: {steps: 40000, batch_size: 32, lr: 1.0e-4, warmup_steps: 200}   # pi0's, on four suites
   seed: 0
   threads: 2

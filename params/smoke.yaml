@@ -23,6 +23,7 @@ train:
   families: [openvla, openvla_oft, pi0]
   base: {steps: 2, batch_size: 4, lr: 3.0e-4, warmup_steps: 1}
   finetune: {steps: 2, batch_size: 4, lr: 1.0e-4, warmup_steps: 1}
+  finetune_openvla: {steps: 2, batch_size: 4, lr: 1.0e-4, warmup_steps: 1}
   finetune_all: {steps: 2, batch_size: 4, lr: 1.0e-4, warmup_steps: 1}
   seed: 0
   threads: 1

@@ -4,7 +4,8 @@
     python stages/train.py finetune <family> <suite>  -> models/victims/<family>-<suite>/  (suite "all" = every suite)
 
 The base model is the analogue of a pretrained checkpoint (all suites' demos); the fine-tune starts from it
-on one suite's demos (pi0: one fine-tune on all suites, as the paper's pi0).
+on one suite's demos (pi0: one fine-tune on all suites, as the paper's pi0). Recipes: train.base, train.finetune,
+train.finetune_openvla (the openvla family's per-suite one), train.finetune_all (the all-suite one).
 """
 
 from __future__ import annotations
@@ -40,12 +41,12 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
     out_dir = models / ("base" if kind == "base" else "victims") / name
     if kind == "base":
         optimization = p.train.base
-    else:
-        optimization = p.train.finetune_all if suite == "all" else p.train.finetune
-
-    if kind == "base":
         policy = make_model(family, p.model_config(family))
     else:
+        if suite == "all":
+            optimization = p.train.finetune_all
+        else:
+            optimization = p.train.finetune_openvla if family == "openvla" else p.train.finetune
         policy = load_policy(models / "base" / family)
     dataset = DemoDataset(demo_files(demos, suites, p.tasks), cameras=tuple(policy.cameras), chunk=policy.chunk,
                           image_size=p.env.image_size)

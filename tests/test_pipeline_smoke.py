@@ -22,7 +22,7 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 # Stages whose outputs must not be rebuilt by a change of attack.alpha1.
-UPSTREAM = ("collect", "train_base", "finetune")
+UPSTREAM = ("collect", "train_base", "finetune", "finetune_openvla", "finetune_pi0")
 # Stages whose inputs do not depend on attack.alpha1 (the alpha1 sweep sets its own).
 ALPHA1_FREE = (*UPSTREAM, "evaluate", "evaluate_pi0", "random_patch", "random_patch_pi0", "baseline",
                "evaluate_baseline", "attack_alpha1", "evaluate_alpha1")
@@ -139,7 +139,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
 
     # Same params, same metrics: rerun one chain of stages from scratch and compare byte for byte.
     first = metrics_snapshot(work)
-    chain = ["collect@spatial", "train_base@openvla", "finetune@openvla-spatial", "attack@openvla-spatial",
+    chain = ["collect@spatial", "train_base@openvla", "finetune_openvla@spatial", "attack@openvla-spatial",
              "evaluate_edpa@openvla-spatial"]
     rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
     assert set(ran_stages(rerun)) == set(chain)

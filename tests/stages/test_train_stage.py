@@ -28,8 +28,9 @@ def workspace(tmp_path):
         "train:\n  threads: 1\n  log_every: 1\n  vit_patch_size: 8\n  random_shift_pixels: 0\n"
         "  base: {steps: 2, batch_size: 2, warmup_steps: 0}\n"
         "  finetune: {steps: 3, batch_size: 2, warmup_steps: 0}\n"
+        "  finetune_openvla: {steps: 4, batch_size: 2, warmup_steps: 0}\n"
         "  finetune_all: {steps: 5, batch_size: 2, warmup_steps: 0}\n"
-        f"  models: {{openvla_oft: {TINY}}}\n")
+        f"  models: {{openvla_oft: {TINY}, openvla: {TINY}}}\n")
     return {"params": params, "demos": tmp_path / "demos", "models": tmp_path / "models",
             "metrics_dir": tmp_path / "metrics", "plots_dir": tmp_path / "plots"}
 
@@ -48,3 +49,11 @@ def test_a_suite_fine_tune_takes_train_finetune_and_the_all_suite_one_train_fine
     rows = (tmp_path / "plots/finetune-openvla_oft-all.csv").read_text().strip().splitlines()
     assert len(rows) == 1 + 5
     assert load_policy(tmp_path / "models/victims/openvla_oft-all").chunk == 8
+
+
+def test_the_openvla_family_fine_tunes_with_its_own_recipe_train_finetune_openvla(tmp_path):
+    dirs = workspace(tmp_path)
+    train_stage.main("base", "openvla", "all", **dirs)
+    train_stage.main("finetune", "openvla", "spatial", **dirs)
+    metrics = json.loads((tmp_path / "metrics/finetune-openvla-spatial.json").read_text())
+    assert (metrics["steps"], metrics["suites"]) == (4, ["spatial"])
