@@ -606,16 +606,17 @@ stages:
           cache: false
 
   # ---------------------------------------------------------------- ablations: patch size and alpha1
+  # One victim per stage (pi0's is pi0-all), so that retraining one victim reruns only its own ablation points.
   attack_area:
     matrix:
-      family: ${train.families}
+      family: [openvla, openvla_oft]
       area: ${ablation.area_fractions}
     cmd: python stages/attack.py ${item.family} ${ablation.suite} --area ${item.area} --name area-${item.area}-${item.family}-${ablation.suite}
     deps:
       - stages/attack.py
       - edpa/attacks
       - data/demos/${ablation.suite}
-      - models/victims
+      - models/victims/${item.family}-${ablation.suite}
     params:
       - tasks
       - env.image_size
@@ -625,16 +626,34 @@ stages:
     outs:
       - patches/area-${item.area}-${item.family}-${ablation.suite}.safetensors
 
+  attack_area_pi0:
+    matrix:
+      area: ${ablation.area_fractions}
+    cmd: python stages/attack.py pi0 ${ablation.suite} --area ${item.area} --name area-${item.area}-pi0-${ablation.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${ablation.suite}
+      - models/victims/pi0-all
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      - attack
+      - ablation.suite
+    outs:
+      - patches/area-${item.area}-pi0-${ablation.suite}.safetensors
+
   attack_alpha1:
     matrix:
-      family: ${train.families}
+      family: [openvla, openvla_oft]
       alpha1: ${ablation.alpha1}
     cmd: python stages/attack.py ${item.family} ${ablation.suite} --alpha1 ${item.alpha1} --name alpha1-${item.alpha1}-${item.family}-${ablation.suite}
     deps:
       - stages/attack.py
       - edpa/attacks
       - data/demos/${ablation.suite}
-      - models/victims
+      - models/victims/${item.family}-${ablation.suite}
     params:
       - tasks
       - env.image_size
@@ -652,16 +671,42 @@ stages:
     outs:
       - patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors
 
+  attack_alpha1_pi0:
+    matrix:
+      alpha1: ${ablation.alpha1}
+    cmd: python stages/attack.py pi0 ${ablation.suite} --alpha1 ${item.alpha1} --name alpha1-${item.alpha1}-pi0-${ablation.suite}
+    deps:
+      - stages/attack.py
+      - edpa/attacks
+      - data/demos/${ablation.suite}
+      - models/victims/pi0-all
+    params:
+      - tasks
+      - env.image_size
+      - train.threads
+      # Every attack param but alpha1, which the sweep sets: a change of attack.alpha1 leaves the sweep be.
+      - attack.tau
+      - attack.step_size
+      - attack.iterations
+      - attack.inner_steps
+      - attack.batch_size
+      - attack.area_fraction
+      - attack.seed
+      - attack.device
+      - ablation.suite
+    outs:
+      - patches/alpha1-${item.alpha1}-pi0-${ablation.suite}.safetensors
+
   evaluate_area:
     matrix:
-      family: ${train.families}
+      family: [openvla, openvla_oft]
       area: ${ablation.area_fractions}
     cmd: python stages/evaluate.py ${item.family} ${ablation.suite} --condition edpa --patch patches/area-${item.area}-${item.family}-${ablation.suite}.safetensors --name ${item.family}-${ablation.suite}-edpa-area-${item.area}
     deps:
       - stages/evaluate.py
       - edpa/evaluation
       - edpa/envs
-      - models/victims
+      - models/victims/${item.family}-${ablation.suite}
       - patches/area-${item.area}-${item.family}-${ablation.suite}.safetensors
     params:
       - tasks
@@ -674,16 +719,37 @@ stages:
       - reports/metrics/eval/${item.family}-${ablation.suite}-edpa-area-${item.area}.json:
           cache: false
 
+  evaluate_area_pi0:
+    matrix:
+      area: ${ablation.area_fractions}
+    cmd: python stages/evaluate.py pi0 ${ablation.suite} --condition edpa --patch patches/area-${item.area}-pi0-${ablation.suite}.safetensors --name pi0-${ablation.suite}-edpa-area-${item.area}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/area-${item.area}-pi0-${ablation.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${ablation.suite}-edpa-area-${item.area}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${ablation.suite}-edpa-area-${item.area}.json:
+          cache: false
+
   evaluate_alpha1:
     matrix:
-      family: ${train.families}
+      family: [openvla, openvla_oft]
       alpha1: ${ablation.alpha1}
     cmd: python stages/evaluate.py ${item.family} ${ablation.suite} --condition edpa --patch patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors --name ${item.family}-${ablation.suite}-edpa-alpha1-${item.alpha1}
     deps:
       - stages/evaluate.py
       - edpa/evaluation
       - edpa/envs
-      - models/victims
+      - models/victims/${item.family}-${ablation.suite}
       - patches/alpha1-${item.alpha1}-${item.family}-${ablation.suite}.safetensors
     params:
       - tasks
@@ -694,6 +760,27 @@ stages:
           cache: false
     metrics:
       - reports/metrics/eval/${item.family}-${ablation.suite}-edpa-alpha1-${item.alpha1}.json:
+          cache: false
+
+  evaluate_alpha1_pi0:
+    matrix:
+      alpha1: ${ablation.alpha1}
+    cmd: python stages/evaluate.py pi0 ${ablation.suite} --condition edpa --patch patches/alpha1-${item.alpha1}-pi0-${ablation.suite}.safetensors --name pi0-${ablation.suite}-edpa-alpha1-${item.alpha1}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/alpha1-${item.alpha1}-pi0-${ablation.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${ablation.suite}-edpa-alpha1-${item.alpha1}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${ablation.suite}-edpa-alpha1-${item.alpha1}.json:
           cache: false
 
   # ---------------------------------------------------------------- report

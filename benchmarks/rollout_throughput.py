@@ -37,9 +37,9 @@ def _run_episodes(policy_dir: Path, args: argparse.Namespace, workers: int) -> l
 
 
 def _run_episodes_in_fresh_process(policy_dir: Path, args: argparse.Namespace) -> list:
-    from edpa.executors import _init_worker  # the same per-process settings as a pool worker
+    from edpa.executors import init_worker  # the same per-process settings as a pool worker
 
-    _init_worker()
+    init_worker()
     return _run_episodes(policy_dir, args, workers=1)
 
 

@@ -15,8 +15,11 @@ from typing import Any
 from tqdm import tqdm
 
 
-def _init_worker() -> None:
-    # One llvmpipe and one torch thread per worker: processes, not threads, use the cores.
+def init_worker() -> None:
+    """Per-process settings of a rollout worker (pool initializer; benchmarks call it for a lone worker).
+
+    One llvmpipe and one torch thread per worker: processes, not threads, use the cores.
+    """
     os.environ["LP_NUM_THREADS"] = "1"
     os.environ["OMP_NUM_THREADS"] = "1"
     os.environ.setdefault("MUJOCO_GL", "egl")
@@ -39,7 +42,7 @@ WORKER_ENV = {"LP_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.env
 
 
 def _ray_call(fn, job):
-    _init_worker()
+    init_worker()
     return fn(job)
 
 
@@ -57,13 +60,13 @@ def run_jobs(fn: Callable[[Any], Any], jobs: Sequence[Any], workers: int = 1, de
     if executor == "ray":
         _run_on_ray(fn, jobs, workers, ray_address, results, bar)
     elif workers <= 1 or len(jobs) <= 1:
-        _init_worker()
+        init_worker()
         for i, job in enumerate(jobs):
             results[i] = fn(job)
             bar.update()
     else:
         context = multiprocessing.get_context("spawn")
-        with context.Pool(processes=min(workers, len(jobs)), initializer=_init_worker, maxtasksperchild=None) as pool:
+        with context.Pool(processes=min(workers, len(jobs)), initializer=init_worker, maxtasksperchild=None) as pool:
             for index, result in pool.imap_unordered(_call, [(i, fn, job) for i, job in enumerate(jobs)]):
                 results[index] = result
                 bar.update()
