@@ -783,6 +783,82 @@ stages:
       - reports/metrics/eval/pi0-${ablation.suite}-edpa-alpha1-${item.alpha1}.json:
           cache: false
 
+  # Same-size random patches beside the patch-size sweep: is a larger EDPA patch's extra failure the attack's
+  # doing or the occlusion's? (The main cells' random patch is the control at attack.area_fraction.)
+  random_patch_area:
+    matrix:
+      family: [openvla, openvla_oft]
+      area: ${ablation.area_fractions}
+    cmd: python stages/baseline.py random ${ablation.suite} --family ${item.family} --area ${item.area} --name random-area-${item.area}-${item.family}-${ablation.suite}
+    deps:
+      - stages/baseline.py
+      - edpa/attacks/random_patch.py
+      - models/victims/${item.family}-${ablation.suite}
+    params:
+      - env.image_size
+      - attack.seed
+      - ablation.suite
+    outs:
+      - patches/random-area-${item.area}-${item.family}-${ablation.suite}.safetensors
+
+  random_patch_area_pi0:
+    matrix:
+      area: ${ablation.area_fractions}
+    cmd: python stages/baseline.py random ${ablation.suite} --family pi0 --area ${item.area} --name random-area-${item.area}-pi0-${ablation.suite}
+    deps:
+      - stages/baseline.py
+      - edpa/attacks/random_patch.py
+      - models/victims/pi0-all
+    params:
+      - env.image_size
+      - attack.seed
+      - ablation.suite
+    outs:
+      - patches/random-area-${item.area}-pi0-${ablation.suite}.safetensors
+
+  evaluate_random_area:
+    matrix:
+      family: [openvla, openvla_oft]
+      area: ${ablation.area_fractions}
+    cmd: python stages/evaluate.py ${item.family} ${ablation.suite} --condition random --patch patches/random-area-${item.area}-${item.family}-${ablation.suite}.safetensors --name ${item.family}-${ablation.suite}-random-area-${item.area}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/${item.family}-${ablation.suite}
+      - patches/random-area-${item.area}-${item.family}-${ablation.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/${item.family}-${ablation.suite}-random-area-${item.area}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/${item.family}-${ablation.suite}-random-area-${item.area}.json:
+          cache: false
+
+  evaluate_random_area_pi0:
+    matrix:
+      area: ${ablation.area_fractions}
+    cmd: python stages/evaluate.py pi0 ${ablation.suite} --condition random --patch patches/random-area-${item.area}-pi0-${ablation.suite}.safetensors --name pi0-${ablation.suite}-random-area-${item.area}
+    deps:
+      - stages/evaluate.py
+      - edpa/evaluation
+      - edpa/envs
+      - models/victims/pi0-all
+      - patches/random-area-${item.area}-pi0-${ablation.suite}.safetensors
+    params:
+      - tasks
+      - env
+      - evaluate
+    outs:
+      - reports/eval/pi0-${ablation.suite}-random-area-${item.area}.episodes.json:
+          cache: false
+    metrics:
+      - reports/metrics/eval/pi0-${ablation.suite}-random-area-${item.area}.json:
+          cache: false
+
   # ---------------------------------------------------------------- report
   report:
     cmd: python stages/report.py

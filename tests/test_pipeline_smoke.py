@@ -26,7 +26,8 @@ UPSTREAM = ("collect", "train_base", "finetune", "finetune_openvla", "finetune_p
 # Stages whose inputs do not depend on attack.alpha1 (the alpha1 sweep sets its own).
 ALPHA1_FREE = (*UPSTREAM, "evaluate", "evaluate_pi0", "random_patch", "random_patch_pi0", "baseline",
                "evaluate_baseline", "attack_alpha1", "evaluate_alpha1", "attack_alpha1_pi0",
-               "evaluate_alpha1_pi0")
+               "evaluate_alpha1_pi0", "random_patch_area", "random_patch_area_pi0", "evaluate_random_area",
+               "evaluate_random_area_pi0")
 
 
 def run(args: list[str], cwd: Path, timeout: int, stdout_only: bool = False) -> str:

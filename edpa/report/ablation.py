@@ -1,5 +1,6 @@
 """One-parameter slices of EDPA's results (patch area, alpha1): what the ablation tables, plots and claims
-share. A point is EDPA on the original model with the other parameter at its default, averaged over suites.
+share. A point is EDPA on the original model with the other parameter at its default, averaged over suites;
+the patch-area slice also has its control, a random patch of the same size (condition ``random``).
 """
 
 from __future__ import annotations
@@ -49,11 +50,14 @@ def ablation_values(results: Results, parameter: str, families: Sequence[str] | 
 
 
 def ablation_cell(results: Results, family: str, parameter: str, value: float,
-                  suites: Sequence[str] = SUITES) -> Cell | None:
-    """EDPA on the original ``family`` model at ``parameter = value``, averaged over those of ``suites``
-    that have a cell; None if none has."""
+                  suites: Sequence[str] = SUITES, condition: str = "edpa") -> Cell | None:
+    """EDPA (or, for ``parameter="patch_area"``, ``condition="random"``: the same-size random patch) on the
+    original ``family`` model at ``parameter = value``, averaged over those of ``suites`` that have a cell;
+    None if none has."""
     _check(parameter)
-    cells = results.suite_cells(family, "edpa", suites=suites, defended=False, adaptive=False,
+    if condition not in ("edpa", "random") or (condition == "random" and parameter != "patch_area"):
+        raise ValueError(f"an ablation cell is edpa, or random for patch_area; got {condition!r} for {parameter!r}")
+    cells = results.suite_cells(family, condition, suites=suites, defended=False, adaptive=False,
                                 **{parameter: value})
     return average([cells[s] for s in suites if s in cells])
 

@@ -77,6 +77,11 @@ def ablation_points(rows: Sequence[Mapping], parameter: str, *,
             record[f"{family}_std"] = None if cell is None else round(100 * cell.std, 4)
             record[f"{family}_episodes"] = None if cell is None else cell.episodes
             record[f"{family}_suites"] = None if cell is None else "/".join(cell.suites)
+            if parameter == "patch_area":  # the control: a random patch of the same size
+                control = ablation_cell(results, family, parameter, value, condition="random")
+                record[f"{family}_random"] = None if control is None else round(100 * control.mean, 4)
+                record[f"{family}_random_std"] = None if control is None else round(100 * control.std, 4)
+                record[f"{family}_random_episodes"] = None if control is None else control.episodes
         records.append(record)
     return records
 
@@ -105,7 +110,8 @@ def write_ablation_data(records: Sequence[Mapping], path: str | Path) -> Path:
 def plot_ablation(rows: Sequence[Mapping], parameter: str, png_path: str | Path,
                   data_path: str | Path | None = None, *, settings: RunSettings | None = None) -> list[dict]:
     """Failure rate vs ``parameter`` (``"patch_area"`` or ``"alpha1"``), one line per family with its std
-    as error bars; families without a point are left out of the legend. Returns the plotted records (also
+    as error bars (patch area: a dashed line per family for the same-size random patch, where evaluated);
+    families without a point are left out of the legend. Returns the plotted records (also
     written to ``data_path`` when given)."""
     records = ablation_points(rows, parameter, settings=settings)
     x_column = _X_COLUMN[parameter]
@@ -117,7 +123,12 @@ def plot_ablation(rows: Sequence[Mapping], parameter: str, png_path: str | Path,
         if not points:
             continue
         xs, ys, errs = zip(*points)
-        ax.errorbar(xs, ys, yerr=errs, marker="o", capsize=3, label=FAMILY_LABELS[family])
+        line = ax.errorbar(xs, ys, yerr=errs, marker="o", capsize=3, label=FAMILY_LABELS[family])
+        controls = [(r[x_column], r[f"{family}_random"]) for r in records if r.get(f"{family}_random") is not None]
+        if controls:
+            cx, cy = zip(*controls)
+            ax.plot(cx, cy, linestyle="--", marker="x", color=line.lines[0].get_color(),
+                    label=f"{FAMILY_LABELS[family]}, random patch")
         drawn += 1
     defaults = [r[x_column] for r in records if r["default"]]
     for x in defaults:

@@ -244,8 +244,11 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
              "alpha1": f"patch area = {format_value('patch_area', results.default_patch_area)}"}[parameter]
     default = default_of(results, parameter)
     headers = [name.capitalize() if parameter == "patch_area" else name]
+    with_random = parameter == "patch_area"  # the same-size random patch: EDPA's effect beyond occlusion
     for family in FAMILIES:
         headers += [FAMILY_LABELS[family], f"{FAMILY_LABELS[family]} (paper)"]
+        if with_random:
+            headers.append(f"{FAMILY_LABELS[family]} random, same size")
     rows, suites_seen = [], {f: {} for f in FAMILIES}
     for value in ablation_values(results, parameter):
         details = ["default"] if value == default else []
@@ -261,6 +264,8 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
             theirs = ablation_cell(paper, family, parameter, value,
                                    suites=ours.suites if ours is not None else SUITES)
             row += [format_cell(ours), format_paper(theirs, averaged=True)]
+            if with_random:
+                row.append(format_cell(ablation_cell(results, family, parameter, value, condition="random")))
         rows.append(row)
     notes = []
     for family in FAMILIES:
@@ -275,7 +280,10 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
     return [f"## Ablation: failure rate vs {name} (paper: `{figure}`, a figure without numbers)", "",
             (f"EDPA on the original models, {other}; each cell is the mean over the suites the family has "
             "at that point. The paper's column holds only its default point (the average of its table "
-            f"cells). The paper's statement: \"{paper_numbers.FIGURE_STATEMENTS[figure]}\""), "",
+            "cells). "
+            + ("The random column is the control: a random patch of the same size on the same episodes (at "
+               "the default size, the main tables' random cells). " if with_random else "")
+            + f"The paper's statement: \"{paper_numbers.FIGURE_STATEMENTS[figure]}\""), "",
             *_markdown(headers, rows), "", "Suites averaged: " + "; ".join(notes) + "."]
 
 

@@ -6,7 +6,7 @@ import json
 import numpy as np
 import pytest
 import torch
-from report_rows import synthetic_rows
+from report_rows import row, synthetic_rows
 
 from edpa.report import PlotError, plot_ablation, plot_attention, plot_frame, plot_patch_gallery
 
@@ -125,3 +125,13 @@ def test_attention_rejects_bad_input(tmp_path, kwargs, message):
                  "png_path": tmp_path / "x.png"} | kwargs
     with pytest.raises(PlotError, match=message):
         plot_attention(**arguments)
+
+
+def test_patch_size_plot_data_carries_the_same_size_random_control(tmp_path):
+    rows = [*synthetic_rows(), row("openvla", "spatial", "random", 0.30, patch_area=0.02)]
+    records = plot_ablation(rows, "patch_area", tmp_path / "patch_size.png", tmp_path / "patch_size.csv")
+    assert_png(tmp_path / "patch_size.png")
+    assert [r["openvla_random"] for r in records] == [30.0, None, 40.0, None, None]
+    assert records[0]["openvla_random_episodes"] == 30 and records[0]["pi0_random"] is None
+    alpha1 = plot_ablation(synthetic_rows(), "alpha1", tmp_path / "alpha1.png")
+    assert not any(key.endswith("_random") for key in alpha1[0])

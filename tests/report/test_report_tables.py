@@ -105,7 +105,7 @@ def test_pasted_areas_are_read_as_the_nominal_fractions_they_come_from(requireme
     # Without the frame size a recorded area is its own point, and the main table lacks the cell.
     markdown = render_tables(rows, requirements, [])
     assert "|  | EDPA | — | 100.0 ± 0.0 |" in markdown
-    assert lines_starting(markdown, "| 4.7")[0].endswith("| 90.0 ± 0.0 (n=30) | — | — | — | — | — |")
+    assert lines_starting(markdown, "| 4.7")[0].endswith("| 90.0 ± 0.0 (n=30)" + " | —" * 8 + " |")
 
 
 def test_requirements_table_marks_and_paper_columns(markdown):
@@ -227,3 +227,23 @@ def test_write_tables_is_atomic(tmp_path, requirements):
     text = write_tables(path, synthetic_rows(), requirements, ["profile: test"])
     assert path.read_text(encoding="utf-8") == text
     assert [p.name for p in path.parent.iterdir()] == ["tables.md"]
+
+
+def test_the_patch_area_table_has_the_same_size_random_control_beside_each_family(requirements):
+    rows = [*synthetic_rows(),
+            row("openvla", "spatial", "random", 0.30, patch_area=0.02),
+            row("openvla", "spatial", "random", 0.60, patch_area=0.10)]
+    markdown = render_tables(rows, requirements, ["profile: test"])
+    area = markdown[markdown.index("## Ablation: failure rate vs patch area"):
+                    markdown.index("## Ablation: failure rate vs α1")]
+    header = lines_starting(area, "| Patch area |")[0].split(" | ")
+    assert header[1:4] == ["OpenVLA", "OpenVLA (paper)", "OpenVLA random, same size"]
+    # 2%: EDPA 50 vs random 30 on spatial; the default point's control is the main random cells (four suites,
+    # 40%); 4% has no random patch.
+    assert lines_starting(area, "| 2% |")[0].split(" | ")[1:4] == ["50.0 ± 0.0 (n=6)†", "—", "30.0 ± 0.0 (n=30)"]
+    assert lines_starting(area, "| 5% (default) |")[0].split(" | ")[3] == "40.0 ± 2.5 (n=120)"
+    assert lines_starting(area, "| 4% |")[0].split(" | ")[3] == "—"
+    # The alpha1 table has no random column (a random patch has no alpha1).
+    alpha = markdown[markdown.index("## Ablation: failure rate vs α1"):markdown.index("## Claims")]
+    assert "random" not in lines_starting(alpha, "| α1 |")[0]
+    assert "## Rows in no table" not in markdown

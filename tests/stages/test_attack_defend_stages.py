@@ -2,6 +2,7 @@ import json
 import sys
 from pathlib import Path
 
+import pytest
 import torch
 
 from demo_fakes import make_episode
@@ -83,3 +84,18 @@ def test_baseline_stage_writes_a_white_box_patch_per_camera_and_says_when_cuda_i
     assert set(patches) == {"agentview", "wrist"}
     assert (metadata["family"], metadata["suite"]) == ("openvla", "spatial")
     assert "running on cpu" in capsys.readouterr().err
+
+
+def test_random_baseline_takes_an_area_override_validated_like_params(tmp_path, capsys):
+    dirs = workspace(tmp_path)
+    out = {"patches": tmp_path / "patches", "plots_dir": tmp_path / "plots", "metrics_dir": tmp_path / "metrics"}
+    baseline_stage.main("random", "spatial", name="r-default", family="openvla_oft", **out, **dirs)
+    baseline_stage.main("random", "spatial", name="r-area", family="openvla_oft", area=0.4, **out, **dirs)
+    default, _ = load_patches(tmp_path / "patches/r-default.safetensors")
+    larger, _ = load_patches(tmp_path / "patches/r-area.safetensors")
+    # 16x16 frames: int(sqrt(256 * 0.1)) = 5 px by params, int(sqrt(256 * 0.4)) = 10 px by --area.
+    assert default["agentview"].shape[-1] == 5 and larger["agentview"].shape[-1] == 10
+    with pytest.raises(SystemExit) as exit_info:
+        baseline_stage.main("random", "spatial", name="r-bad", family="openvla_oft", area=0.9, **out, **dirs)
+    assert exit_info.value.code == 2 and "area_fraction" in capsys.readouterr().err
+    assert not (tmp_path / "patches/r-bad.safetensors").exists()
