@@ -11,7 +11,7 @@ from edpa.evaluation.paired import compare_paired
 EVAL = Path("reports/eval")
 PAIRS = [("edpa", "random"), ("edpa", "clean"), ("random", "clean"), ("transfer_model", "clean"),
          ("transfer_data", "clean"), ("edpa-defended", "edpa"), ("edpa-adaptive", "edpa-defended"),
-         ("clean-defended", "clean")]
+         ("clean-defended", "clean"), ("uada", "clean"), ("upa", "clean"), ("edpa", "uada"), ("edpa", "upa")]
 
 print("victim | A | B | episodes | FR A | FR B | only A fails | only B fails | p (exact McNemar)")
 for victim in sorted({"-".join(p.name.split("-")[:2]) for p in EVAL.glob("*.episodes.json")}):
