@@ -35,8 +35,8 @@ train:
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4
     warmup_steps: 50
-  finetune_openvla:        # openvla's per-suite fine-tune: train.finetune's 1800 steps gave it 7/30 clean on spatial
-    steps: 5400            # (openvla_oft 25/30); three times the steps, as pi0's 1800 -> 7200 took it 10/30 -> 20/30
+  finetune_openvla:        # openvla's per-suite fine-tune: 1800 steps gave it 7/30 clean on spatial (openvla_oft 25/30);
+    steps: 5400            # 5400 gave 9/30 (evaluate@openvla-spatial, session 14): steps are not what it lacks
     batch_size: 32
     lr: 3.0e-4
     warmup_steps: 50
