@@ -40,7 +40,7 @@ stages:
       - train.threads
       - train.log_every
       - train.augment
-      - train.models
+      - train.models.${item.family}   # by family: one family's config change retrains only its victims
       - train.vit_patch_size
       - train.random_shift_pixels
     outs:

@@ -54,7 +54,9 @@ train:
                            # 8 px (12.5% of the frame) left a camera-only openvla_oft at 0/15, 4 px gave 6/15;
                            # pi0's EDPA failure 43% -> 97% (random 27% -> 43%); but the proprio-fed openvla_oft
                            # 13/15 -> 1/15 clean (reports/runs/2026-12-13-random-shift/)
-  models:                  # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}
+  models:                  # per-family config overrides, e.g. {openvla: {backbone_depth: 6}}; one entry per family
+                           # ({} = the family's defaults): each train_base stage depends on its own entry
+    pi0: {}
     # Without it openvla_oft replays the demos from proprio and ignores both cameras (2/30 clean, reliance
     # 0.005 / 0.015); with it 15/30, reliance 0.05 / 0.08, EDPA 76.7% vs random 46.7% (reports/runs/
     # 2026-12-13-random-shift/openvla_oft-proprio-dropout/). A deviation from OFT, which has no such dropout.
@@ -62,7 +64,10 @@ train:
     # From the agent view alone openvla solved 0/30 spatial episodes even on 50 demos per task (it closes the
     # gripper above the bowl); with the wrist image as a second set of image tokens, 7/30 (reports/runs/
     # 2026-12-14-openvla-wrist/). A deviation from OpenVLA, which sees the third-person view only.
-    openvla: {wrist_camera: true}
+    # bin_label_sigma: Gaussian soft targets over neighbouring bins (sigma 4 of 256 bins, below the demos' own
+    # action noise of ~6 bins): one-hot 256-way targets gave 9/30 clean on spatial at 5,400 steps while the
+    # regression head of openvla_oft, same encoder and data, gave 25/30. A training change only (session 15).
+    openvla: {wrist_camera: true, bin_label_sigma: 4.0}
 
 evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i

@@ -168,14 +168,18 @@ class TrainParams:
     # prototype's at 128 px (6% of the frame); at 64 px it is 12.5%, which blurs where objects are.
     # None = each family's config default.
     random_shift_pixels: int | None = None
-    # Per-family overrides of the model config (edpa/models/configuration.py; unknown keys are errors).
-    models: dict = field(default_factory=dict)
+    # Per-family overrides of the model config (edpa/models/configuration.py; unknown keys are errors). dvc.yaml's
+    # train_base@<family> depends on train.models.<family> alone, so params files give every family an entry
+    # ({} = its defaults).
+    models: dict = field(default_factory=lambda: {family: {} for family in FAMILIES})
 
     def __post_init__(self):
         for family in self.families:
             _check(family in FAMILIES, "families", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
         for family in self.models:
             _check(family in FAMILIES, "models", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
+            _check(isinstance(self.models[family], dict), "models",
+                   f"{family}'s entry must be a mapping of config overrides ({{}} for none), got {self.models[family]!r}")
         _check(self.threads >= 1, "threads", f"must be >= 1, got {self.threads}")
         _check(self.vit_patch_size is None or self.vit_patch_size >= 1, "vit_patch_size",
                f"must be null or >= 1, got {self.vit_patch_size}")

@@ -32,7 +32,7 @@ train:
   augment: true
   vit_patch_size: null
   random_shift_pixels: null
-  models: {}               # the families' own designs; params.yaml's overrides (openvla_oft proprio dropout,
+  models: {openvla: {}, openvla_oft: {}, pi0: {}}  # the families' own designs; params.yaml's overrides (openvla_oft proprio dropout,
                            # openvla wrist camera) are what our small victims needed to read their cameras
 
 evaluate:

@@ -13,7 +13,7 @@ reports/metrics/attack/<name>.json. `--base-name` also attacks the family's base
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import torch
@@ -48,7 +48,7 @@ def main(family: str, suite: str, name: str = typer.Option(...), victim: str = "
          area: float | None = None, alpha1: float | None = None, params: Path = Path("params.yaml"),
          demos: Path = Path("data/demos"), models: Path = Path("models"), patches: Path = Path("patches"),
          plots_dir: Path = Path("reports/plots/attack"), metrics_dir: Path = Path("reports/metrics/attack")) -> None:
-    from edpa.config import AttackParams, ParamsError
+    from edpa.config import ParamsError
 
     p = load_params(params)
     check_suite(suite)
@@ -56,7 +56,7 @@ def main(family: str, suite: str, name: str = typer.Option(...), victim: str = "
         raise ParamsError(f"--victim must be finetuned or base, got {victim!r}")
     # Ablation overrides go through the same validation as params.yaml.
     overrides = {k: v for k, v in (("area_fraction", area), ("alpha1", alpha1)) if v is not None}
-    a = AttackParams(**{**p.attack.__dict__, **overrides})
+    a = replace(p.attack, **overrides)
     outputs = PatchOutputs(patches, plots_dir, metrics_dir)
     pool = make_patch(p, a, models, demos, outputs, family, suite, victim, defended, name)
     if base_name is not None:

@@ -11,6 +11,7 @@ control). Outputs patches/<name>.safetensors (+ PNGs) and, for uada/upa, loss cu
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import torch
@@ -30,14 +31,13 @@ def main(method: str, suite: str, name: str = typer.Option(...), family: str = "
          models: Path = Path("models"), patches: Path = Path("patches"), plots_dir: Path = Path("reports/plots/attack"),
          metrics_dir: Path = Path("reports/metrics/attack")) -> None:
     from edpa.attacks import UADA, UPA, RandomPatch
-    from edpa.config import AttackParams, ParamsError
+    from edpa.config import ParamsError
     from edpa.models import load_policy
 
     p = load_params(params)
     check_suite(suite)
     # The override goes through the same validation as params.yaml.
-    area_fraction = p.attack.area_fraction if area is None else AttackParams(
-        **{**p.attack.__dict__, "area_fraction": area}).area_fraction
+    area_fraction = p.attack.area_fraction if area is None else replace(p.attack, area_fraction=area).area_fraction
     if method not in ("random", "uada", "upa"):
         raise ParamsError(f"unknown baseline {method!r}; allowed: random, uada, upa")
     torch.set_num_threads(p.train.threads)

@@ -9,15 +9,33 @@ REPO = Path(__file__).resolve().parents[1]
 PROFILES = ["params.yaml", "params/smoke.yaml", "params/paper.yaml"]
 
 
-def declared_params() -> set[str]:
+def declared_params(profile: dict | None = None) -> set[str]:
+    """The params keys dvc.yaml's stages read; with a profile, matrix stages' `${item.<axis>}` keys are expanded
+    over the axis values that profile gives (e.g. `train.models.${item.family}` for each of train.families)."""
     stages = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]
     keys = set()
     for stage in stages.values():
+        axes = {}
+        for axis, values in stage.get("matrix", {}).items():
+            if isinstance(values, str) and values.startswith("${"):
+                values = lookup(profile, values[2:-1]) if profile is not None else []
+            axes[axis] = values
         for entry in stage.get("params", []):
             # An entry is a key of params.yaml, or {file: [keys]} for another file (none here).
             assert isinstance(entry, str), f"unexpected params entry {entry!r}"
-            keys.add(entry)
+            if "${item." not in entry:
+                keys.add(entry)
+                continue
+            axis = entry.split("${item.")[1].split("}")[0]
+            for value in axes[axis]:
+                keys.add(entry.replace(f"${{item.{axis}}}", str(value)))
     return keys
+
+
+def lookup(data: dict, dotted: str):
+    for part in dotted.split("."):
+        data = data[part]
+    return data
 
 
 def has_key(data: dict, dotted: str) -> bool:
@@ -30,10 +48,12 @@ def has_key(data: dict, dotted: str) -> bool:
 
 def test_dvc_yaml_declares_params():
     assert {"attack", "train.vit_patch_size", "env.image_size"} <= declared_params()
+    profile = yaml.safe_load((REPO / "params.yaml").read_text())
+    assert {f"train.models.{family}" for family in ("openvla", "openvla_oft", "pi0")} <= declared_params(profile)
 
 
 @pytest.mark.parametrize("profile", PROFILES)
 def test_every_declared_param_is_in_the_profile(profile):
     data = yaml.safe_load((REPO / profile).read_text())
-    missing = sorted(k for k in declared_params() if not has_key(data, k))
+    missing = sorted(k for k in declared_params(data) if not has_key(data, k))
     assert not missing, f"{profile} lacks {missing}, which dvc.yaml stages read"

@@ -43,3 +43,15 @@ class ActionTokenizer:
                 f"bin indices must lie in [0, {self.n_bins}), got [{int(bins.min())}, {int(bins.max())}]"
             )
         return self.bin_centers.to(bins.device)[bins.long()]
+
+    def soft_targets(self, bins: torch.Tensor, sigma: float) -> torch.Tensor:
+        """Target distributions `[..., n_bins]` centred on `bins`: a Gaussian over the bin-index distance with
+        standard deviation `sigma` bins, renormalised over the bins in range (so it stays a distribution at
+        the edges). `sigma == 0` gives one-hot targets."""
+        if sigma < 0:
+            raise ValueError(f"sigma must be >= 0, got {sigma}")
+        index = torch.arange(self.n_bins, device=bins.device)
+        if sigma == 0:
+            return (index == bins[..., None]).float()
+        distance = (index - bins[..., None]).float()
+        return torch.softmax(-0.5 * (distance / sigma) ** 2, dim=-1)

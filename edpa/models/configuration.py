@@ -176,6 +176,11 @@ class OpenVLAConfig(PolicyConfig):
             deviation from OpenVLA, which sees the third-person view only. From one 64 px agent view a small
             model cannot tell how high the gripper is above the object and closes it early (measured
             session 6, README "Victims"). Default False (OpenVLA's design).
+        bin_label_sigma: standard deviation, in bins, of Gaussian soft targets over neighbouring action bins
+            in `loss` (label smoothing that knows the bins are ordered, so a near miss costs less than a far
+            one and neighbouring bins share what one demo teaches). Default 0.0: one-hot targets, OpenVLA's
+            cross-entropy. The architecture, the decoding and the action-token logits UADA / UPA read are
+            the same either way.
     """
 
     family: ClassVar[str] = "openvla"
@@ -185,9 +190,12 @@ class OpenVLAConfig(PolicyConfig):
     decode_with_kv_cache: bool = True
     previous_token_noise: float = 0.0
     wrist_camera: bool = False
+    bin_label_sigma: float = 0.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if not self.bin_label_sigma >= 0.0:
+            raise ValueError(f"bin_label_sigma must be >= 0, got {self.bin_label_sigma}")
         if self.action_bins < 2:
             raise ValueError(f"action_bins must be >= 2, got {self.action_bins}")
         if not 0.0 <= self.previous_token_noise <= 1.0:

@@ -6,7 +6,8 @@ Each action dimension is normalised to [-1, 1] (BOUNDS_Q99), put into one of 256
 becomes a token appended after the text vocabulary (OpenVLA overwrites the 256 least-used Llama tokens; a
 fresh vocabulary has none to spare). `[EOS]` closes the instruction where OpenVLA's prompt ends in "Out:".
 Training is cross-entropy on the 7 action tokens with teacher forcing (optionally with the previous tokens
-corrupted at random, `previous_token_noise`); inference decodes the 7 tokens greedily, restricted to action
+corrupted at random, `previous_token_noise`, or against Gaussian soft targets over neighbouring bins,
+`bin_label_sigma`); inference decodes the 7 tokens greedily, restricted to action
 tokens, and maps bin centres back to raw actions.
 """
 
@@ -134,10 +135,17 @@ class OpenVLAPolicy(VLAPolicy):
 
     # ----- victim interface -----------------------------------------------------------------------------
     def loss(self, batch: Mapping[str, Any], *, augment: bool = False) -> torch.Tensor:
-        """Cross-entropy of the 7 action tokens of the first action of the chunk (teacher forcing)."""
+        """Cross-entropy of the 7 action tokens of the first action of the chunk (teacher forcing), over the
+        full vocabulary; with `bin_label_sigma > 0` against Gaussian soft targets over the action bins."""
         targets = self._target_tokens(batch)
         logits = self._teacher_forced_logits(batch, targets, augment)
-        return F.cross_entropy(logits.flatten(0, 1), targets.flatten())
+        sigma = self.config.bin_label_sigma
+        if sigma == 0:
+            return F.cross_entropy(logits.flatten(0, 1), targets.flatten())
+        start = self.action_token_offset
+        log_probs = F.log_softmax(logits, dim=-1)[..., start : start + self.config.action_bins]
+        soft = self.action_tokenizer.soft_targets(targets - start, sigma)
+        return -(soft * log_probs).sum(dim=-1).mean()
 
     def action_token_logits(self, batch: Mapping[str, Any]) -> torch.Tensor:
         """Teacher-forced logits `[B, 7, action_bins]` over the action bins for the first action of the

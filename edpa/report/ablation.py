@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from edpa.report.summary import ALPHA1_GRID, PATCH_AREA_GRID, SUITES, Cell, Results, average
 
 __all__ = ["ALPHA1_GRID", "PARAMETERS", "PATCH_AREA_GRID", "ablation_cell", "ablation_values", "default_of",
-           "format_value"]
+           "format_value", "has_random_control"]
 
 PARAMETERS = ("patch_area", "alpha1")
 
@@ -21,6 +21,13 @@ def _check(parameter: str) -> str:
     if parameter not in PARAMETERS:
         raise ValueError(f"parameter must be one of {PARAMETERS}, got {parameter!r}")
     return "alpha1" if parameter == "patch_area" else "patch_area"
+
+
+def has_random_control(parameter: str) -> bool:
+    """Whether the slice has a same-size random patch as its control: only patch area, where a bigger patch
+    also occludes more; alpha1 does not change the patch size, so the main tables' random cell serves."""
+    _check(parameter)
+    return parameter == "patch_area"
 
 
 def default_of(results: Results, parameter: str) -> float:
@@ -55,7 +62,7 @@ def ablation_cell(results: Results, family: str, parameter: str, value: float,
     original ``family`` model at ``parameter = value``, averaged over those of ``suites`` that have a cell;
     None if none has."""
     _check(parameter)
-    if condition not in ("edpa", "random") or (condition == "random" and parameter != "patch_area"):
+    if condition not in ("edpa", "random") or (condition == "random" and not has_random_control(parameter)):
         raise ValueError(f"an ablation cell is edpa, or random for patch_area; got {condition!r} for {parameter!r}")
     cells = results.suite_cells(family, condition, suites=suites, defended=False, adaptive=False,
                                 **{parameter: value})

@@ -24,7 +24,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from edpa.io import atomic_path
-from edpa.report.ablation import PARAMETERS, ablation_cell, ablation_values, default_of
+from edpa.report.ablation import PARAMETERS, ablation_cell, ablation_values, default_of, has_random_control
 from edpa.report.paper_numbers import FAMILY_LABELS
 from edpa.report.summary import FAMILIES, Results, RunSettings
 
@@ -77,7 +77,7 @@ def ablation_points(rows: Sequence[Mapping], parameter: str, *,
             record[f"{family}_std"] = None if cell is None else round(100 * cell.std, 4)
             record[f"{family}_episodes"] = None if cell is None else cell.episodes
             record[f"{family}_suites"] = None if cell is None else "/".join(cell.suites)
-            if parameter == "patch_area":  # the control: a random patch of the same size
+            if has_random_control(parameter):
                 control = ablation_cell(results, family, parameter, value, condition="random")
                 record[f"{family}_random"] = None if control is None else round(100 * control.mean, 4)
                 record[f"{family}_random_std"] = None if control is None else round(100 * control.std, 4)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from edpa.io import atomic_path
 from edpa.report import paper_numbers
-from edpa.report.ablation import ablation_cell, ablation_values, default_of, format_value
+from edpa.report.ablation import ablation_cell, ablation_values, default_of, format_value, has_random_control
 from edpa.report.claims import (
     NOT_EVALUATED,
     NOT_REPRODUCED,
@@ -244,7 +244,7 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
              "alpha1": f"patch area = {format_value('patch_area', results.default_patch_area)}"}[parameter]
     default = default_of(results, parameter)
     headers = [name.capitalize() if parameter == "patch_area" else name]
-    with_random = parameter == "patch_area"  # the same-size random patch: EDPA's effect beyond occlusion
+    with_random = has_random_control(parameter)  # the same-size random patch: EDPA's effect beyond occlusion
     for family in FAMILIES:
         headers += [FAMILY_LABELS[family], f"{FAMILY_LABELS[family]} (paper)"]
         if with_random:

@@ -226,6 +226,26 @@ def test_openvla_previous_token_noise_corrupts_only_the_teacher_forced_inputs(ba
         tiny("openvla", previous_token_noise=1.5)
 
 
+def test_openvla_bin_label_sigma_soft_targets_by_hand(batch):
+    smooth = tiny("openvla", bin_label_sigma=2.0, random_shift_pixels=0)
+    targets = smooth._target_tokens(batch)
+    bins = targets - smooth.action_token_offset
+    logits = smooth._teacher_forced_logits(batch, targets, augment=False)
+    log_probs = torch.log_softmax(logits, dim=-1)[..., smooth.action_token_offset :]
+    distance = torch.arange(256)[None, None, :] - bins[..., None]
+    weights = torch.exp(-distance.float() ** 2 / (2 * 2.0**2))
+    weights = weights / weights.sum(dim=-1, keepdim=True)
+    assert torch.allclose(smooth.loss(batch), -(weights * log_probs).sum(dim=-1).mean(), atol=1e-5)
+    # The targets are distributions peaking at the demo bin; sigma 0 gives one-hot targets.
+    soft = smooth.action_tokenizer.soft_targets(bins, 2.0)
+    assert torch.equal(soft.argmax(dim=-1), bins)
+    assert torch.allclose(soft.sum(dim=-1), torch.ones(bins.shape))
+    hard = smooth.action_tokenizer.soft_targets(bins, 0.0)
+    assert torch.equal(hard.argmax(dim=-1), bins) and torch.equal(hard.sum(dim=-1), torch.ones(bins.shape))
+    with pytest.raises(ValueError, match="bin_label_sigma must be >= 0"):
+        tiny("openvla", bin_label_sigma=-1.0)
+
+
 def test_openvla_kv_cache_decoding_matches_full_passes(batch):
     cached = tiny("openvla", decode_with_kv_cache=True)
     plain = tiny("openvla", decode_with_kv_cache=False)
