@@ -35,8 +35,8 @@ train:
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4
     warmup_steps: 50
-  finetune_openvla:        # openvla's per-suite fine-tune. One-hot targets: 1800 steps 7/30 clean on spatial, 5400 9/30
-    steps: 1800            # (session 14: steps are not what it lacks); session 15 tries soft targets at 1800 (below)
+  finetune_openvla:        # openvla's per-suite fine-tune: 1800 steps gave it 7/30 clean on spatial (openvla_oft 25/30);
+    steps: 5400            # 5400 gave 9/30 (evaluate@openvla-spatial, session 14): steps are not what it lacks
     batch_size: 32
     lr: 3.0e-4
     warmup_steps: 50
@@ -64,11 +64,9 @@ train:
     # From the agent view alone openvla solved 0/30 spatial episodes even on 50 demos per task (it closes the
     # gripper above the bowl); with the wrist image as a second set of image tokens, 7/30 (reports/runs/
     # 2026-12-14-openvla-wrist/). A deviation from OpenVLA, which sees the third-person view only.
-    # bin_label_sigma: Gaussian soft targets over neighbouring bins (sigma 4 of 256 bins, below the scripted
-    # demos' own translation noise, 0.05 raw = 6-10 bins on object's q01..q99): one-hot 256-way targets gave 7/30
-    # clean on spatial at 1,800 steps while the regression head of openvla_oft, same encoder, data and steps,
-    # gave 25/30. A training change only (session 15).
-    openvla: {wrist_camera: true, bin_label_sigma: 4.0}
+    # bin_label_sigma (soft targets over neighbouring bins) left at 0: sigma 4 bins gave 4/30 clean on spatial at
+    # 1,800 steps, the one-hot victim 9/30 at 5,400 (reports/runs/2026-12-17b-openvla-soft-targets/).
+    openvla: {wrist_camera: true}
 
 evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i
