@@ -74,6 +74,29 @@ class VLAPolicy(nn.Module):
         self.proprio_stats: ActionStats | None = None
 
     # ----- construction hooks -------------------------------------------------------------------------
+    def build_proprio_token(self, width: int) -> None:
+        """OFT's ProprioProjector (Linear, GELU, Linear into the backbone's space) and, with
+        `proprio_dropout > 0`, the learned null token that replaces it in training; both None when the
+        config has no `use_proprio`. The null token exists only when used, so models trained without
+        dropout keep their exact state dict."""
+        use = bool(getattr(self.config, "use_proprio", False))
+        self.proprio_projector = (
+            nn.Sequential(nn.Linear(PROPRIO_DIM, width), nn.GELU(), nn.Linear(width, width)) if use else None
+        )
+        dropout = getattr(self.config, "proprio_dropout", 0.0)
+        self.proprio_null = nn.Parameter(torch.zeros(width)) if use and dropout > 0 else None
+
+    def proprio_token(self, proprio: torch.Tensor, augment: bool) -> torch.Tensor | None:
+        """`[B, 1, d]` proprio token (the null token for a `proprio_dropout` share of the batch in training),
+        or None for a model without one."""
+        if self.proprio_projector is None:
+            return None
+        token = self.proprio_projector(self.normalize_proprio(proprio))
+        if augment and self.proprio_null is not None:
+            dropped = torch.rand(proprio.shape[0], 1, device=self.device) < self.config.proprio_dropout
+            token = torch.where(dropped, self.proprio_null.expand_as(token), token)
+        return token[:, None]
+
     def build_projector(self, feature_dim: int, width: int) -> nn.Module:
         """OpenVLA's `MLPProjector`: Linear, GELU, Linear. pi0 overrides it with PaliGemma's single Linear."""
         return nn.Sequential(nn.Linear(feature_dim, width), nn.GELU(), nn.Linear(width, width))

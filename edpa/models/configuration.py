@@ -153,6 +153,14 @@ class PolicyConfig:
         return dataclasses.asdict(self)
 
 
+def _check_proprio_fields(config: PolicyConfig) -> None:
+    """The proprio-token fields shared by OpenVLAConfig and OpenVLAOFTConfig."""
+    if not 0.0 <= config.proprio_dropout < 1.0:
+        raise ValueError(f"proprio_dropout must be in [0, 1), got {config.proprio_dropout}")
+    if config.proprio_dropout > 0.0 and not config.use_proprio:
+        raise ValueError("proprio_dropout > 0 needs use_proprio: true (there is no proprio token to drop)")
+
+
 @dataclass(frozen=True)
 class OpenVLAConfig(PolicyConfig):
     """OpenVLA (Kim et al., 2024): agentview camera only; [BOS, image tokens, instruction, EOS] prefix to a
@@ -176,6 +184,9 @@ class OpenVLAConfig(PolicyConfig):
             deviation from OpenVLA, which sees the third-person view only. From one 64 px agent view a small
             model cannot tell how high the gripper is above the object and closes it early (measured
             session 6, README "Victims"). Default False (OpenVLA's design).
+        use_proprio: feed the 8-d proprio state as one token after the image tokens (OFT's projector), a
+            deviation from OpenVLA, which sees no proprio. Default False (OpenVLA's design).
+        proprio_dropout: as OpenVLAOFTConfig's (the learned null token in training). Default 0.0.
         bin_label_sigma: standard deviation, in bins, of Gaussian soft targets over neighbouring action bins
             in `loss` (label smoothing that knows the bins are ordered, so a near miss costs less than a far
             one and neighbouring bins share what one demo teaches). Default 0.0: one-hot targets, OpenVLA's
@@ -190,10 +201,13 @@ class OpenVLAConfig(PolicyConfig):
     decode_with_kv_cache: bool = True
     previous_token_noise: float = 0.0
     wrist_camera: bool = False
+    use_proprio: bool = False
+    proprio_dropout: float = 0.0
     bin_label_sigma: float = 0.0
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        _check_proprio_fields(self)
         if not self.bin_label_sigma >= 0.0:
             raise ValueError(f"bin_label_sigma must be >= 0, got {self.bin_label_sigma}")
         if self.action_bins < 2:
@@ -234,10 +248,7 @@ class OpenVLAOFTConfig(PolicyConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        if not 0.0 <= self.proprio_dropout < 1.0:
-            raise ValueError(f"proprio_dropout must be in [0, 1), got {self.proprio_dropout}")
-        if self.proprio_dropout > 0.0 and not self.use_proprio:
-            raise ValueError("proprio_dropout > 0 needs use_proprio: true (there is no proprio token to drop)")
+        _check_proprio_fields(self)
         if self.chunk < 1 or self.action_query_tokens_per_step < 1:
             raise ValueError(
                 "chunk and action_query_tokens_per_step must be >= 1, "

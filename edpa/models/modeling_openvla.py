@@ -1,7 +1,8 @@
 """OpenVLA (Kim et al., 2024, arXiv:2406.09246) at CPU scale.
 
 Sequence: `[BOS] E_v(agentview) E_t(instruction) [EOS] a_1 ... a_7` through a causal `LlamaForCausalLM`
-(`wrist_camera: true` inserts E_v(wrist) after the agent view, a documented deviation from OpenVLA).
+(`wrist_camera: true` inserts E_v(wrist) after the agent view and `use_proprio: true` a proprio token after
+the images: documented deviations from OpenVLA).
 Each action dimension is normalised to [-1, 1] (BOUNDS_Q99), put into one of 256 uniform bins, and the bin
 becomes a token appended after the text vocabulary (OpenVLA overwrites the 256 least-used Llama tokens; a
 fresh vocabulary has none to spare). `[EOS]` closes the instruction where OpenVLA's prompt ends in "Out:".
@@ -56,14 +57,11 @@ class OpenVLAPolicy(VLAPolicy):
                 attn_implementation="sdpa",
             )
         )
+        self.build_proprio_token(config.backbone_width)  # None unless use_proprio (a deviation from OpenVLA)
 
     @property
     def cameras(self) -> tuple[str, ...]:  # type: ignore[override]
         return ("agentview", "wrist") if self.config.wrist_camera else ("agentview",)
-
-    @property
-    def reads_proprio(self) -> bool:
-        return False  # OpenVLA sees one image and the instruction, nothing else
 
     def input_embeddings(self) -> nn.Embedding:
         return self.language_model.get_input_embeddings()
@@ -84,10 +82,15 @@ class OpenVLAPolicy(VLAPolicy):
 
     # ----- sequence -------------------------------------------------------------------------------------
     def _prefix(
-        self, images: Mapping[str, torch.Tensor], instructions: Sequence[str]
+        self, images: Mapping[str, torch.Tensor], proprio: torch.Tensor, instructions: Sequence[str],
+        augment: bool = False,
     ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """`[BOS] image(s) text [EOS]` embeddings `[B, P, d]`, validity `[B, P]` and the text mask `[B, M]`."""
+        """`[BOS] image(s) [proprio] text [EOS]` embeddings `[B, P, d]`, validity `[B, P]` and the text mask
+        `[B, M]`."""
         image_embeddings = torch.cat([self.embed_images(images[camera]) for camera in self.cameras], dim=1)
+        proprio_token = self.proprio_token(proprio, augment)
+        if proprio_token is not None:
+            image_embeddings = torch.cat([image_embeddings, proprio_token], dim=1)
         text_embeddings, text_mask = self.embed_text(instructions)
         batch = image_embeddings.shape[0]
         specials = torch.tensor(
@@ -114,8 +117,8 @@ class OpenVLAPolicy(VLAPolicy):
         self, observation: Mapping[str, Any], token_ids: torch.Tensor, augment: bool
     ) -> torch.Tensor:
         """Full-vocabulary logits `[B, 7, V]` predicting each given action token from the ones before."""
-        images, _, instructions = self._read_observation(observation, augment)
-        embeddings, valid, _ = self._prefix(images, instructions)
+        images, proprio, instructions = self._read_observation(observation, augment)
+        embeddings, valid, _ = self._prefix(images, proprio, instructions, augment)
         previous_ids = token_ids[:, :-1]
         noise = self.config.previous_token_noise
         if augment and noise > 0:
@@ -167,8 +170,8 @@ class OpenVLAPolicy(VLAPolicy):
     @torch.no_grad()
     def predict_action_bins(self, observation: Mapping[str, Any]) -> torch.Tensor:
         """Greedy decoding of the 7 action bins `[B, 7]`."""
-        images, _, instructions = self._read_observation(observation)
-        embeddings, valid, _ = self._prefix(images, instructions)
+        images, proprio, instructions = self._read_observation(observation)
+        embeddings, valid, _ = self._prefix(images, proprio, instructions)
         embed = self.input_embeddings()
         bins = []
         if self.config.decode_with_kv_cache:
@@ -212,11 +215,11 @@ class OpenVLAPolicy(VLAPolicy):
     ) -> torch.Tensor:
         if camera not in self.cameras:
             raise ValueError(f"{self.family} has no camera {camera!r}; its cameras are {self.cameras}")
-        images, _, instructions = self._read_observation(observation)
-        embeddings, valid, text_mask = self._prefix(images, instructions)
+        images, proprio, instructions = self._read_observation(observation)
+        embeddings, valid, text_mask = self._prefix(images, proprio, instructions)
         with eager_attention(self.language_model):
             attentions = self._run_backbone(embeddings, valid, output_attentions=True).attentions
         n = self.num_image_tokens
-        text_start = 1 + len(self.cameras) * n
+        text_start = 1 + len(self.cameras) * n + int(self.proprio_projector is not None)
         return text_rows_to_image_columns(attentions, layers, text_start, text_mask,
                                           1 + self.cameras.index(camera) * n, n)

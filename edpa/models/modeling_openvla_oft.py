@@ -21,7 +21,7 @@ from torch import nn
 from transformers import LlamaConfig, LlamaModel, PreTrainedTokenizerFast
 
 from edpa.models.attention import additive_mask, block_attention_mask, positions_from_valid
-from edpa.models.base import ACTION_DIM, PROPRIO_DIM, VLAPolicy, eager_attention, text_rows_to_image_columns
+from edpa.models.base import ACTION_DIM, VLAPolicy, eager_attention, text_rows_to_image_columns
 from edpa.models.configuration import OpenVLAOFTConfig
 
 
@@ -53,16 +53,7 @@ class OpenVLAOFTPolicy(VLAPolicy):
                 attn_implementation="sdpa",
             )
         )
-        # OFT's ProprioProjector: Linear, GELU, Linear into the language model's space.
-        self.proprio_projector = (
-            nn.Sequential(nn.Linear(PROPRIO_DIM, width), nn.GELU(), nn.Linear(width, width))
-            if config.use_proprio
-            else None
-        )
-        # Only created when used, so models trained without dropout keep their exact state dict.
-        self.proprio_null = (
-            nn.Parameter(torch.zeros(width)) if config.use_proprio and config.proprio_dropout > 0 else None
-        )
+        self.build_proprio_token(width)
         self.num_action_queries = config.chunk * config.action_query_tokens_per_step
         self.action_queries = nn.Parameter(torch.randn(self.num_action_queries, width) * 0.02)
         head_in = config.action_query_tokens_per_step * width
@@ -92,12 +83,9 @@ class OpenVLAOFTPolicy(VLAPolicy):
         batch = proprio.shape[0]
         bos = self.input_embeddings()(torch.tensor([self.tokenizer.bos_token_id], device=self.device))
         parts = [bos.expand(batch, 1, -1)] + [self.embed_images(images[camera]) for camera in self.cameras]
-        if self.proprio_projector is not None:
-            proprio_token = self.proprio_projector(self.normalize_proprio(proprio))
-            if augment and self.proprio_null is not None:
-                dropped = torch.rand(batch, 1, device=self.device) < self.config.proprio_dropout
-                proprio_token = torch.where(dropped, self.proprio_null.expand_as(proprio_token), proprio_token)
-            parts.append(proprio_token[:, None])
+        proprio_token = self.proprio_token(proprio, augment)
+        if proprio_token is not None:
+            parts.append(proprio_token)
         text_embeddings, text_mask = self.embed_text(instructions)
         parts.append(text_embeddings)
         embeddings = torch.cat(parts, dim=1)

@@ -279,6 +279,32 @@ def test_openvla_oft_proprio_dropout_hides_proprio_only_in_training(batch):
         tiny("openvla_oft", proprio_dropout=0.3, use_proprio=False)
 
 
+def test_openvla_proprio_token_is_opt_in_and_drops_only_in_training(batch):
+    other_proprio = {**batch, "proprio": batch["proprio"] + 1.0}
+    # OpenVLA's design reads no proprio: its predictions ignore it and it has no projector.
+    plain = tiny("openvla")
+    assert not plain.reads_proprio and plain.proprio_projector is None
+    assert torch.equal(plain.predict_action_bins(batch), plain.predict_action_bins(other_proprio))
+    model = tiny("openvla", use_proprio=True, proprio_dropout=0.5, random_shift_pixels=0)
+    assert model.reads_proprio
+    targets = model._target_tokens(batch)
+    assert not torch.allclose(model._teacher_forced_logits(batch, targets, augment=False),
+                              model._teacher_forced_logits(other_proprio, targets, augment=False), atol=1e-5)
+    # The token sits after the image tokens: [BOS] images proprio text [EOS].
+    position = 1 + len(model.cameras) * model.num_image_tokens
+    images, proprio, instructions = model._read_observation(batch)
+    torch.manual_seed(0)
+    dropped = model._prefix(images, proprio, instructions, augment=True)[0][:, position]
+    kept = model._prefix(images, proprio, instructions)[0][:, position]
+    assert torch.allclose(kept, model.proprio_projector(model.normalize_proprio(proprio)))
+    is_null = torch.isclose(dropped, model.proprio_null.expand_as(dropped)).all(dim=-1)
+    assert is_null.any() and not is_null.all()
+    attention = model.text_to_image_attention(batch)
+    assert attention.shape[-1] == model.num_image_tokens and torch.isfinite(attention).all()
+    with pytest.raises(ValueError, match="needs use_proprio: true"):
+        tiny("openvla", proprio_dropout=0.3)
+
+
 @pytest.mark.parametrize("family", ["openvla_oft", "pi0"])
 def test_continuous_chunk_is_differentiable_wrt_images(family, batch):
     model = tiny(family)
@@ -312,7 +338,8 @@ def test_openvla_wrist_camera_option_reads_the_wrist_image(batch):
     assert torch.equal(single.predict_action_bins(batch), single.predict_action_bins(other_wrist))
     both = tiny("openvla", wrist_camera=True, random_shift_pixels=0)
     assert both.cameras == ("agentview", "wrist")
-    embeddings, valid, text_mask = both._prefix({c: batch[c] for c in both.cameras}, batch["instruction"])
+    embeddings, valid, text_mask = both._prefix({c: batch[c] for c in both.cameras}, batch["proprio"],
+                                                batch["instruction"])
     # [BOS], both cameras' image tokens, the instruction, [EOS]
     assert embeddings.shape[1] == valid.shape[1] == 2 + 2 * both.num_image_tokens + text_mask.shape[1]
     logits = both.action_token_logits(batch)
