@@ -39,10 +39,10 @@ def lookup(data: dict, dotted: str):
 
 
 def has_key(data: dict, dotted: str) -> bool:
-    for part in dotted.split("."):
-        if not isinstance(data, dict) or part not in data:
-            return False
-        data = data[part]
+    try:
+        lookup(data, dotted)
+    except (KeyError, TypeError):  # a missing key, or a key under a non-mapping value
+        return False
     return True
 
 

@@ -76,15 +76,14 @@ class VLAPolicy(nn.Module):
     # ----- construction hooks -------------------------------------------------------------------------
     def build_proprio_token(self, width: int) -> None:
         """OFT's ProprioProjector (Linear, GELU, Linear into the backbone's space) and, with
-        `proprio_dropout > 0`, the learned null token that replaces it in training; both None when the
-        config has no `use_proprio`. The null token exists only when used, so models trained without
-        dropout keep their exact state dict."""
-        use = bool(getattr(self.config, "use_proprio", False))
+        `proprio_dropout > 0`, the learned null token that replaces it in training; both None without
+        `use_proprio`. The null token exists only when used, so models trained without
+        dropout keep their exact state dict. For configs with `use_proprio` and `proprio_dropout` fields."""
+        use = self.config.use_proprio
         self.proprio_projector = (
             nn.Sequential(nn.Linear(PROPRIO_DIM, width), nn.GELU(), nn.Linear(width, width)) if use else None
         )
-        dropout = getattr(self.config, "proprio_dropout", 0.0)
-        self.proprio_null = nn.Parameter(torch.zeros(width)) if use and dropout > 0 else None
+        self.proprio_null = nn.Parameter(torch.zeros(width)) if use and self.config.proprio_dropout > 0 else None
 
     def proprio_token(self, proprio: torch.Tensor, augment: bool) -> torch.Tensor | None:
         """`[B, 1, d]` proprio token (the null token for a `proprio_dropout` share of the batch in training),

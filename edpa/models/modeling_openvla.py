@@ -87,22 +87,29 @@ class OpenVLAPolicy(VLAPolicy):
     ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """`[BOS] image(s) [proprio] text [EOS]` embeddings `[B, P, d]`, validity `[B, P]` and the text mask
         `[B, M]`."""
-        image_embeddings = torch.cat([self.embed_images(images[camera]) for camera in self.cameras], dim=1)
+        # Everything between [BOS] and the text: the image tokens, then the proprio token if there is one.
+        before_text = [self.embed_images(images[camera]) for camera in self.cameras]
         proprio_token = self.proprio_token(proprio, augment)
         if proprio_token is not None:
-            image_embeddings = torch.cat([image_embeddings, proprio_token], dim=1)
+            before_text.append(proprio_token)
+        before_text = torch.cat(before_text, dim=1)
         text_embeddings, text_mask = self.embed_text(instructions)
-        batch = image_embeddings.shape[0]
+        batch = before_text.shape[0]
         specials = torch.tensor(
             [self.tokenizer.bos_token_id, self.tokenizer.eos_token_id], device=self.device
         )
         bos, eos = self.input_embeddings()(specials).unbind(0)
         embeddings = torch.cat(
-            [bos.expand(batch, 1, -1), image_embeddings, text_embeddings, eos.expand(batch, 1, -1)], dim=1
+            [bos.expand(batch, 1, -1), before_text, text_embeddings, eos.expand(batch, 1, -1)], dim=1
         )
-        ones = torch.ones(batch, 1 + image_embeddings.shape[1], dtype=torch.bool, device=self.device)
+        ones = torch.ones(batch, self._text_start, dtype=torch.bool, device=self.device)
         valid = torch.cat([ones, text_mask, ones[:, :1]], dim=1)
         return embeddings, valid, text_mask
+
+    @property
+    def _text_start(self) -> int:
+        """Position of the first instruction token: after [BOS], the image tokens and the proprio token."""
+        return 1 + len(self.cameras) * self.num_image_tokens + int(self.proprio_projector is not None)
 
     def _run_backbone(self, embeddings: torch.Tensor, valid: torch.Tensor, **kwargs: Any):
         causal = block_attention_mask(valid, torch.ones(valid.shape[1], dtype=torch.bool))
@@ -220,6 +227,5 @@ class OpenVLAPolicy(VLAPolicy):
         with eager_attention(self.language_model):
             attentions = self._run_backbone(embeddings, valid, output_attentions=True).attentions
         n = self.num_image_tokens
-        text_start = 1 + len(self.cameras) * n + int(self.proprio_projector is not None)
-        return text_rows_to_image_columns(attentions, layers, text_start, text_mask,
+        return text_rows_to_image_columns(attentions, layers, self._text_start, text_mask,
                                           1 + self.cameras.index(camera) * n, n)
