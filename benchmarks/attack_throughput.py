@@ -15,7 +15,11 @@ given batch size, with frames drawn from a pre-built uint8 ``FramePool`` (data l
 - the FLOPs of one EDPA iteration, counted with ``torch.utils.flop_counter.FlopCounterMode`` around real
   ``generate`` calls (matmuls, convolutions, attention, including their backward; element-wise ops are not
   counted), hence the achieved FLOP/s of the encoder forward+backward, against a square fp32 matmul peak
-  measured at the same thread count, between the timed runs: target ``>= 40 %``.
+  measured at the same thread count, between the timed runs: target ``>= 40 %``;
+- the compute-op bound: every FLOP-counted op of one EDPA iteration (its matmuls, convolutions and attention,
+  forward and backward) recorded with its real arguments and replayed alone, back to back, at the same shapes.
+  Their summed FLOPs over their summed best times is the FLOP/s the iteration would reach with every other op
+  and all framework overhead removed: an upper bound on the achieved fraction of peak at this victim size.
 
 Rates are the best of interleaved repeats (the machine is shared); the load average is recorded. With one
 thread, every rate is also given by the thread's CPU time, which leaves out time other processes held the
@@ -28,6 +32,7 @@ core (on a loaded machine, wall-clock ratios swing by tens of percent; CPU-time 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import platform
@@ -38,7 +43,7 @@ from pathlib import Path
 import torch
 import yaml
 
-from edpa.attacks.edpa import EDPA, EDPAObjective, sign_ascent_step
+from edpa.attacks.edpa import EDPA, EDPAObjective, _conv_backward_backend, sign_ascent_step
 from edpa.attacks.patch import apply_patch, patch_side, random_top_left
 from edpa.attacks.pool import FramePool
 
@@ -204,6 +209,79 @@ def count_naive_flops(model, pool, batch_size, inner_steps, device) -> int:
                                             device))
 
 
+class _OpRecorder:
+    """Records (op, args, kwargs) of every aten op dispatched while ``active``, with detached copies of the
+    tensor arguments (strides kept), for replay."""
+
+    def __init__(self):
+        from torch.utils._python_dispatch import TorchDispatchMode
+
+        recorder = self
+        self.active = False
+        self.calls: list = []
+
+        class Mode(TorchDispatchMode):
+            def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+                kwargs = kwargs or {}
+                if recorder.active:
+                    copy = lambda v: v.detach().clone() if isinstance(v, torch.Tensor) else v  # noqa: E731
+                    recorder.calls.append((func, torch.utils._pytree.tree_map(copy, args),
+                                           torch.utils._pytree.tree_map(copy, kwargs)))
+                return func(*args, **kwargs)
+
+        self.mode = Mode()
+
+
+def compute_op_bound(model, pool, batch_size: int, inner_steps: int, device, repeats: int = 5) -> dict:
+    """Replay the FLOP-counted ops of one EDPA iteration alone (see the module docstring)."""
+    recorder = _OpRecorder()
+    original = pool.sample_indices
+
+    def sample_indices(generator, size):  # record from the second minibatch draw on: iteration 2 only
+        recorder.active = len(pool.stamps) >= 1
+        return original(generator, size)
+
+    pool.sample_indices = sample_indices
+    try:
+        pool.stamps.clear()
+        with recorder.mode:
+            make_attack(model, {}, batch_size, inner_steps, 2, device).generate(pool, tuple(model.cameras),
+                                                                               clean_cache="prefill")
+    finally:
+        del pool.sample_indices
+    ops = []
+    for func, args, kwargs in recorder.calls:
+        flops = _counted(lambda: func(*args, **kwargs))
+        if flops == 0:
+            continue
+        # The kernel EDPA's default picks for convolution input gradients (conv_backward="native").
+        backend = (_conv_backward_backend(device, "native") if func is torch.ops.aten.convolution_backward.default
+                   else contextlib.nullcontext())
+        with backend:
+            for _ in range(2):
+                func(*args, **kwargs)
+            best = [float("inf"), float("inf")]
+            for _ in range(repeats):
+                _sync(device)
+                start = _now()
+                func(*args, **kwargs)
+                _sync(device)
+                end = _now()
+                best = [min(best[i], end[i] - start[i]) for i in (0, 1)]
+        ops.append((str(func), flops, best))
+    total = sum(f for _, f, _ in ops)
+    by_op: dict[str, list] = {}
+    for name, flops, best in ops:
+        entry = by_op.setdefault(name, [0, 0, 0.0, 0.0])
+        entry[0] += 1
+        entry[1] += flops
+        entry[2] += best[0]
+        entry[3] += best[1]
+    return {"ops": len(ops), "flops": total,
+            "seconds": {"wall": sum(b[0] for _, _, b in ops), "cpu": sum(b[1] for _, _, b in ops)},
+            "by_op": {name: {"calls": c, "flops": f, "wall_s": w, "cpu_s": t} for name, (c, f, w, t) in by_op.items()}}
+
+
 def matmul_peak(size: int, device: torch.device, repeats: int = 5) -> tuple[float, float]:
     """fp32 square-matmul FLOP/s, (by wall time, by CPU time), best of ``repeats``."""
     g = torch.Generator().manual_seed(0)
@@ -258,6 +336,7 @@ def measure(family, model, threads, inner, args, device) -> dict:
     flops = {name: count_flops(model, pool, variant, args.batch_size, inner, device)
              for name, variant in variants.items()}
     flops["naive"] = count_naive_flops(model, pool, args.batch_size, inner, device)
+    bound = compute_op_bound(model, pool, args.batch_size, inner, device)
     row = {
         "family": family,
         "image_size": model.image_size,
@@ -267,6 +346,7 @@ def measure(family, model, threads, inner, args, device) -> dict:
         "flops_per_iteration": flops,
         "flop_ratio_edpa_over_naive": flops["edpa"] / flops["naive"],
         "edpa_prefill_s": min(prefill),
+        "compute_op_bound": bound,
         "load_average_before": list(load_before),
         "load_average_after": list(load_after),
     }
@@ -282,6 +362,7 @@ def measure(family, model, threads, inner, args, device) -> dict:
         peak = max(p[i] for p in peaks)
         cost_ratio = best["naive"] / best["edpa"]  # (s / it of EDPA) / (s / it of naive)
         achieved = flops["edpa"] * best["edpa"]
+        ops_alone = bound["flops"] / bound["seconds"][clock]  # FLOP/s of the compute ops replayed alone
         row[clock] = {
             "iterations_per_s": best,
             "iterations_per_s_all": rates,
@@ -293,6 +374,9 @@ def measure(family, model, threads, inner, args, device) -> dict:
             "matmul_peak_all": [p[i] for p in peaks],
             "achieved_flops_per_s": achieved,
             "fraction_of_matmul_peak": achieved / peak,
+            "compute_ops_alone_flops_per_s": ops_alone,
+            "compute_ops_alone_fraction_of_peak": ops_alone / peak,
+            "compute_ops_share_of_iteration_time": bound["seconds"][clock] * best["edpa"],
             "meets_cost_target": cost_ratio <= TARGET_COST_RATIO,
             "meets_peak_target": achieved / peak >= TARGET_PEAK_FRACTION,
         }
@@ -352,7 +436,7 @@ def main(argv=None) -> None:
           f"{100 * TARGET_PEAK_FRACTION:.0f} % of the fp32 matmul peak at the same thread count")
     header = (f"{'family':<12}{'clock':>6}{'thr':>4}{'K':>3}{'EDPA it/s':>10}{'no-cache':>9}{'naive':>8}"
               f"{'cost ratio':>11}{'':>6}{'(fastest)':>10}{'GFLOP/it':>9}{'GFLOP/s':>8}{'peak':>7}{'% peak':>7}"
-              f"{'':>6}{'load':>6}")
+              f"{'':>6}{'bound':>7}{'ops %t':>7}{'load':>6}")
     print(header)
     for clock in ("wall", "cpu"):
         for r in rows:
@@ -366,6 +450,8 @@ def main(argv=None) -> None:
                   f"{r['flops_per_iteration']['edpa'] / 1e9:>9.2f}{m['achieved_flops_per_s'] / 1e9:>8.2f}"
                   f"{m['matmul_peak_flops_per_s'] / 1e9:>7.1f}{100 * m['fraction_of_matmul_peak']:>6.1f}%"
                   f"{'  ok' if m['meets_peak_target'] else '  MISS':>6}"
+                  f"{100 * m['compute_ops_alone_fraction_of_peak']:>6.1f}%"
+                  f"{100 * m['compute_ops_share_of_iteration_time']:>6.0f}%"
                   f"{max(r['load_average_before'][0], r['load_average_after'][0]):>6.2f}")
     if args.ablate:
         for clock in ("wall", "cpu"):
@@ -375,6 +461,8 @@ def main(argv=None) -> None:
                 for r in rows if r[clock] is not None))
     print("cost ratio = EDPA s/it / naive s/it of the best runs ((fastest): of the fastest single iterations); "
           "peak = measured fp32 square matmul GFLOP/s; clock cpu = this thread's CPU time (1 thread only); "
+          "bound = % of peak reached by the iteration's FLOP-counted ops replayed alone at their shapes (an upper "
+          "bound at this size); ops %t = their share of the iteration's time; "
           "load = 1-min load average (max of before/after)")
     print(f"wrote {args.output}")
 
