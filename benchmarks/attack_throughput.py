@@ -258,28 +258,32 @@ def compute_op_bound(model, pool, batch_size: int, inner_steps: int, device, rep
         backend = (_conv_backward_backend(device, "native") if func is torch.ops.aten.convolution_backward.default
                    else contextlib.nullcontext())
         with backend:
-            for _ in range(2):
-                func(*args, **kwargs)
-            best = [float("inf"), float("inf")]
-            for _ in range(repeats):
-                _sync(device)
-                start = _now()
-                func(*args, **kwargs)
-                _sync(device)
-                end = _now()
-                best = [min(best[i], end[i] - start[i]) for i in (0, 1)]
-        ops.append((str(func), flops, best))
-    total = sum(f for _, f, _ in ops)
-    by_op: dict[str, list] = {}
-    for name, flops, best in ops:
-        entry = by_op.setdefault(name, [0, 0, 0.0, 0.0])
-        entry[0] += 1
-        entry[1] += flops
-        entry[2] += best[0]
-        entry[3] += best[1]
-    return {"ops": len(ops), "flops": total,
-            "seconds": {"wall": sum(b[0] for _, _, b in ops), "cpu": sum(b[1] for _, _, b in ops)},
-            "by_op": {name: {"calls": c, "flops": f, "wall_s": w, "cpu_s": t} for name, (c, f, w, t) in by_op.items()}}
+            func(*args, **kwargs)
+            func(*args, **kwargs)
+            wall, cpu = best_seconds(lambda: func(*args, **kwargs), device, repeats)
+        ops.append((str(func), flops, wall, cpu))
+    by_op: dict[str, dict] = {}
+    for name, flops, wall, cpu in ops:
+        entry = by_op.setdefault(name, {"calls": 0, "flops": 0, "wall_s": 0.0, "cpu_s": 0.0})
+        entry["calls"] += 1
+        entry["flops"] += flops
+        entry["wall_s"] += wall
+        entry["cpu_s"] += cpu
+    return {"ops": len(ops), "flops": sum(op[1] for op in ops),
+            "seconds": {"wall": sum(op[2] for op in ops), "cpu": sum(op[3] for op in ops)}, "by_op": by_op}
+
+
+def best_seconds(fn, device: torch.device, repeats: int) -> tuple[float, float]:
+    """Shortest (wall, CPU) seconds of one call of ``fn`` over ``repeats`` synchronised calls."""
+    best = [float("inf"), float("inf")]
+    for _ in range(repeats):
+        _sync(device)
+        start = _now()
+        fn()
+        _sync(device)
+        end = _now()
+        best = [min(best[i], end[i] - start[i]) for i in (0, 1)]
+    return best[0], best[1]
 
 
 def matmul_peak(size: int, device: torch.device, repeats: int = 5) -> tuple[float, float]:
@@ -288,15 +292,8 @@ def matmul_peak(size: int, device: torch.device, repeats: int = 5) -> tuple[floa
     a = torch.randn(size, size, generator=g).to(device)
     b = torch.randn(size, size, generator=g).to(device)
     a @ b
-    best = [float("inf"), float("inf")]
-    for _ in range(repeats):
-        _sync(device)
-        start = _now()
-        a @ b
-        _sync(device)
-        end = _now()
-        best = [min(best[i], end[i] - start[i]) for i in (0, 1)]
-    return 2 * size**3 / best[0], 2 * size**3 / best[1]
+    wall, cpu = best_seconds(lambda: a @ b, device, repeats)
+    return 2 * size**3 / wall, 2 * size**3 / cpu
 
 
 def parse_overrides(items: list[str]) -> dict:
