@@ -23,9 +23,8 @@ from edpa.io import write_json
 from edpa.models import load_policy
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--models", nargs="+", required=True, type=Path)
+def add_probe_arguments(parser: argparse.ArgumentParser) -> None:
+    """The demo frames an offline probe reads (a fixed, seeded sample), its thread count and JSON output."""
     parser.add_argument("--demos", type=Path, default=Path("data/demos"))
     parser.add_argument("--suite", default="spatial")
     parser.add_argument("--tasks", nargs="+", type=int, default=[0, 1, 2])
@@ -33,6 +32,12 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--out", type=Path, default=None)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--models", nargs="+", required=True, type=Path)
+    add_probe_arguments(parser)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     files = demo_files(args.demos, [args.suite], args.tasks)
