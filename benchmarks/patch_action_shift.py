@@ -31,7 +31,6 @@ from edpa.models import load_policy
 from edpa.models.base import VLAPolicy
 
 
-
 @torch.no_grad()
 def patch_action_shift(policy: VLAPolicy, batch: Mapping[str, Any], patches: Mapping[str, torch.Tensor],
                        seed: int = 0) -> dict[str, float]:
@@ -92,13 +91,14 @@ def main(argv=None) -> None:
     dataset = DemoDataset(demo_files(args.demos, [args.suite], args.tasks), cameras=tuple(policy.cameras),
                           chunk=1, image_size=policy.image_size)
     batch = dataset.probe_batch(args.samples, args.seed)
+    patch_sets = {str(path): load_patches(path)[0] for path in args.patches}  # read once, used per encoder
     own = policy.encoder_state_dict()
     rows = {}
     for encoder in [None, *args.encoders]:
         policy.load_encoder_state_dict(own if encoder is None else load_encoder(encoder)[0])
         name = "own encoder" if encoder is None else str(encoder)
-        rows[name] = {str(path): patch_action_shift(policy, batch, load_patches(path)[0], args.seed)
-                      for path in args.patches}
+        rows[name] = {path: patch_action_shift(policy, batch, patches, args.seed)
+                      for path, patches in patch_sets.items()}
         for path, row in rows[name].items():
             print(f"{name} | {path}: {json.dumps(row)}")
     if args.out is not None:

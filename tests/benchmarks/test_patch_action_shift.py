@@ -7,11 +7,9 @@ from pathlib import Path
 import pytest
 import torch
 
-from demo_fakes import make_episode
+from demo_fakes import TINY_CONFIG, write_fake_demos
 from edpa.attacks.patch import save_patches
-from edpa.data import demo_path, write_demo_file
 from edpa.defense import save_encoder
-from edpa.envs import get_task
 from edpa.models import load_policy, save_untrained
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "evaluation"))
@@ -20,18 +18,9 @@ from test_reliance import LooksOnlyAtAgentview, observations  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 import patch_action_shift as bench  # noqa: E402
 
-TINY = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
-        "backbone_width": 16, "backbone_depth": 1, "backbone_heads": 2, "backbone_kv_heads": 2,
-        "backbone_mlp_width": 32, "random_shift_pixels": 0}
-
-
 def test_rows_per_encoder_and_patch_and_the_own_encoder_saved_as_a_file_gives_the_same_row(tmp_path):
-    task = get_task("spatial", 0)
-    episodes = [make_episode(6, 16, s) for s in range(2)]
-    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), episodes,
-                    instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
-                    env_kwargs={}, provenance={})
-    victim = save_untrained("openvla_oft", tmp_path / "victim", seed=0, config=TINY)
+    write_fake_demos(tmp_path / "demos", "spatial", steps=6, size=16)
+    victim = save_untrained("openvla_oft", tmp_path / "victim", seed=0, config=TINY_CONFIG)
     own = load_policy(victim).encoder_state_dict()
     save_encoder(tmp_path / "same.safetensors", own)
     save_encoder(tmp_path / "zeroed.safetensors", {k: torch.zeros_like(v) for k, v in own.items()})

@@ -5,11 +5,9 @@ from pathlib import Path
 import pytest
 import torch
 
-from demo_fakes import make_episode
+from demo_fakes import TINY_CONFIG, write_fake_demos
 from edpa.attacks.patch import load_patches
-from edpa.data import demo_path, write_demo_file
 from edpa.defense import load_encoder
-from edpa.envs import get_task
 from edpa.models import load_policy, save_untrained
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -18,18 +16,11 @@ import attack as attack_stage  # noqa: E402  (stages/ is not a package)
 import baseline as baseline_stage  # noqa: E402
 import defend as defend_stage  # noqa: E402
 
-TINY = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
-        "backbone_width": 16, "backbone_depth": 1, "backbone_heads": 2, "backbone_kv_heads": 2,
-        "backbone_mlp_width": 32, "random_shift_pixels": 0}
-
 
 def workspace(tmp_path):
-    task = get_task("spatial", 0)
-    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), [make_episode(4, 16, s) for s in range(2)],
-                    instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
-                    env_kwargs={}, provenance={})
-    save_untrained("openvla_oft", tmp_path / "models/victims/openvla_oft-spatial", seed=0, config=TINY)
-    base = save_untrained("openvla_oft", tmp_path / "models/base/openvla_oft", seed=1, config=TINY)
+    write_fake_demos(tmp_path / "demos", "spatial", steps=4, size=16)
+    save_untrained("openvla_oft", tmp_path / "models/victims/openvla_oft-spatial", seed=0, config=TINY_CONFIG)
+    base = save_untrained("openvla_oft", tmp_path / "models/base/openvla_oft", seed=1, config=TINY_CONFIG)
     # Initialisation is seeded by the config: make the base a different model from the victim.
     policy = load_policy(base)
     with torch.no_grad():
@@ -73,7 +64,8 @@ def test_defend_stage_runs_the_adaptive_attack_against_the_encoder_it_wrote(tmp_
 def test_baseline_stage_writes_a_white_box_patch_per_camera_and_says_when_cuda_is_absent(tmp_path, monkeypatch,
                                                                                           capsys):
     dirs = workspace(tmp_path)
-    save_untrained("openvla", tmp_path / "models/victims/openvla-spatial", seed=0, config={**TINY, "wrist_camera": True})
+    save_untrained("openvla", tmp_path / "models/victims/openvla-spatial", seed=0,
+                   config={**TINY_CONFIG, "wrist_camera": True})
     params = dirs["params"]
     params.write_text(params.read_text().replace("area_fraction: 0.1}", "area_fraction: 0.1, device: cuda}")
                       + "baselines: {uada: {iterations: 2, inner_steps: 1, batch_size: 2}}\n")

@@ -4,11 +4,9 @@ from pathlib import Path
 import pytest
 import torch
 
-from demo_fakes import make_episode
+from demo_fakes import write_fake_demos
 from edpa.attacks.patch import save_patches
 from edpa.config import load_params
-from edpa.data import demo_path, write_demo_file
-from edpa.envs import get_task
 from edpa.models import save_untrained
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -19,10 +17,7 @@ import report  # noqa: E402  (stages/ is not a package)
 @pytest.mark.parametrize("wrist_camera", [False, True])
 def test_attention_figures_for_one_and_two_camera_openvla(tmp_path, wrist_camera):
     # Demos keep the render resolution (32 px here), the policy sees 16 px: the figure must resize as training does.
-    task = get_task("spatial", 0)
-    write_demo_file(demo_path(tmp_path / "demos", "spatial", task.name), [make_episode(5, 32, s) for s in range(2)],
-                    instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
-                    env_kwargs={}, provenance={})
+    write_fake_demos(tmp_path / "demos", "spatial", steps=5, size=32)
     config = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
               "backbone_width": 16, "backbone_depth": 2, "backbone_heads": 2, "backbone_kv_heads": 2,
               "backbone_mlp_width": 32, "action_bins": 8, "random_shift_pixels": 0, "wrist_camera": wrist_camera}

@@ -2,9 +2,7 @@ import json
 import sys
 from pathlib import Path
 
-from demo_fakes import make_episode
-from edpa.data import demo_path, write_demo_file
-from edpa.envs import get_task
+from demo_fakes import write_fake_demos
 from edpa.models import load_policy
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -17,10 +15,7 @@ TINY = ("{vision_width: 16, vision_depth: 1, vision_heads: 2, backbone_width: 16
 
 def workspace(tmp_path):
     for suite in ("spatial", "object"):
-        task = get_task(suite, 0)
-        write_demo_file(demo_path(tmp_path / "demos", suite, task.name), [make_episode(6, 16, s) for s in range(2)],
-                        instruction=task.instruction, problem_name="task", bddl_path="/absent.bddl",
-                        env_kwargs={}, provenance={})
+        write_fake_demos(tmp_path / "demos", suite, steps=6, size=16)
     params = tmp_path / "params.yaml"
     params.write_text(
         "suites: [spatial, object]\ntasks: [0]\nenv: {image_size: 16, render_size: 16}\ntransfer: {targets: [object]}\n"
