@@ -1,0 +1,9 @@
+# Session 18, from the repository root with the venv active.
+dvc repro evaluate_defended@openvla-object
+python benchmarks/patch_action_shift.py models/victims/openvla-object --suite object --threads 2 \
+  --patches patches/edpa-openvla-object.safetensors patches/random-openvla-object.safetensors \
+            patches/adaptive-openvla-object.safetensors \
+  --encoders models/defended/openvla-object/encoder.safetensors \
+  --out reports/runs/2026-12-17j-openvla-object-defense/shift.json
+python reports/runs/2026-12-17-default-edpa/paired.py | grep -E "^victim|^openvla-object" \
+  > reports/runs/2026-12-17j-openvla-object-defense/paired.txt
