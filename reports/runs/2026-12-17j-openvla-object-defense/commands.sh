@@ -7,3 +7,10 @@ python benchmarks/patch_action_shift.py models/victims/openvla-object --suite ob
   --out reports/runs/2026-12-17j-openvla-object-defense/shift.json
 python reports/runs/2026-12-17-default-edpa/paired.py | grep -E "^victim|^openvla-object" \
   > reports/runs/2026-12-17j-openvla-object-defense/paired.txt
+# goal and long: the defense and the offline screen only (no closed loop this session)
+dvc repro defend@openvla-goal defend@openvla-long attack@openvla-long
+for s in goal long; do
+  python benchmarks/patch_action_shift.py models/victims/openvla-$s --suite $s --threads 2 \
+    --patches patches/edpa-openvla-$s.safetensors patches/random-openvla-$s.safetensors patches/adaptive-openvla-$s.safetensors \
+    --encoders models/defended/openvla-$s/encoder.safetensors --out reports/runs/2026-12-17j-openvla-object-defense/shift-$s.json
+done
