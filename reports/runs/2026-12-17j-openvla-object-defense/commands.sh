@@ -14,3 +14,4 @@ for s in goal long; do
     --patches patches/edpa-openvla-$s.safetensors patches/random-openvla-$s.safetensors patches/adaptive-openvla-$s.safetensors \
     --encoders models/defended/openvla-$s/encoder.safetensors --out reports/runs/2026-12-17j-openvla-object-defense/shift-$s.json
 done
+dvc repro evaluate_transfer_data@openvla-object   # spatial's EDPA patch on the object victim (30 episodes, 9.1 min)
