@@ -15,3 +15,4 @@ for s in goal long; do
     --encoders models/defended/openvla-$s/encoder.safetensors --out reports/runs/2026-12-17j-openvla-object-defense/shift-$s.json
 done
 dvc repro evaluate_transfer_data@openvla-object   # spatial's EDPA patch on the object victim (30 episodes, 9.1 min)
+dvc repro evaluate_transfer_data@openvla-goal     # the same on goal (30 episodes, 9.2 min)
