@@ -4,7 +4,7 @@ from pathlib import Path
 import pytest
 import torch
 
-from demo_fakes import write_fake_demos
+from demo_fakes import TINY_CONFIG, write_fake_demos
 from edpa.attacks.patch import save_patches
 from edpa.config import load_params
 from edpa.models import save_untrained
@@ -18,9 +18,8 @@ import report  # noqa: E402  (stages/ is not a package)
 def test_attention_figures_for_one_and_two_camera_openvla(tmp_path, wrist_camera):
     # Demos keep the render resolution (32 px here), the policy sees 16 px: the figure must resize as training does.
     write_fake_demos(tmp_path / "demos", "spatial", steps=5, size=32)
-    config = {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1, "vision_heads": 2,
-              "backbone_width": 16, "backbone_depth": 2, "backbone_heads": 2, "backbone_kv_heads": 2,
-              "backbone_mlp_width": 32, "action_bins": 8, "random_shift_pixels": 0, "wrist_camera": wrist_camera}
+    # Two backbone layers: the figure shows the first and the last layer's attention.
+    config = {**TINY_CONFIG, "backbone_depth": 2, "action_bins": 8, "wrist_camera": wrist_camera}
     save_untrained("openvla", tmp_path / "models" / "victims" / "openvla-spatial", config=config)
     cameras = ("agentview", "wrist") if wrist_camera else ("agentview",)
     for name in ("edpa", "random"):
