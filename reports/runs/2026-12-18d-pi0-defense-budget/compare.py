@@ -25,6 +25,10 @@ PAIRS = [
     ("EDPA: defended 300 -> defended 2000", committed("pi0-spatial-edpa-defended"), here("pi0-spatial-edpa-defended2000")),
     ("adaptive EDPA: vs 300 -> vs 2000", committed("pi0-spatial-edpa-adaptive"), here("pi0-spatial-edpa-adaptive2000")),
     ("defended 2000: EDPA -> adaptive EDPA", here("pi0-spatial-edpa-defended2000"), here("pi0-spatial-edpa-adaptive2000")),
+    ("defended 300: adaptive EDPA T = 300 -> T = 1500", committed("pi0-spatial-edpa-adaptive"),
+     here("pi0-spatial-edpa-adaptive1500")),
+    ("undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-spatial-edpa"),
+     here("pi0-spatial-edpa-adaptive1500")),
 ]
 for name, a, b in PAIRS:
     c = compare_paired(a, b)
