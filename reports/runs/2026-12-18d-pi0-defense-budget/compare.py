@@ -19,6 +19,7 @@ def here(name):
 
 
 PAIRS = [
+    # spatial
     ("clean: undefended -> defended 2000", committed("pi0-spatial-clean"), here("pi0-spatial-clean-defended2000")),
     ("clean: defended 300 -> defended 2000", committed("pi0-spatial-clean-defended"), here("pi0-spatial-clean-defended2000")),
     ("EDPA: undefended -> defended 2000", committed("pi0-spatial-edpa"), here("pi0-spatial-edpa-defended2000")),
@@ -29,6 +30,12 @@ PAIRS = [
      here("pi0-spatial-edpa-adaptive1500")),
     ("undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-spatial-edpa"),
      here("pi0-spatial-edpa-adaptive1500")),
+    # goal (SUITE=goal run.sh)
+    ("goal clean: undefended -> defended 2000", committed("pi0-goal-clean"), here("pi0-goal-clean-defended2000")),
+    ("goal clean: defended 300 -> defended 2000", committed("pi0-goal-clean-defended"), here("pi0-goal-clean-defended2000")),
+    ("goal EDPA: undefended -> defended 2000", committed("pi0-goal-edpa"), here("pi0-goal-edpa-defended2000")),
+    ("goal EDPA: defended 300 -> defended 2000", committed("pi0-goal-edpa-defended"), here("pi0-goal-edpa-defended2000")),
+    ("goal adaptive EDPA: vs 300 -> vs 2000", committed("pi0-goal-edpa-adaptive"), here("pi0-goal-edpa-adaptive2000")),
 ]
 for name, a, b in PAIRS:
     c = compare_paired(a, b)
