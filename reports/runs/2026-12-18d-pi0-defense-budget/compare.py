@@ -36,6 +36,10 @@ PAIRS = [
     ("goal EDPA: undefended -> defended 2000", committed("pi0-goal-edpa"), here("pi0-goal-edpa-defended2000")),
     ("goal EDPA: defended 300 -> defended 2000", committed("pi0-goal-edpa-defended"), here("pi0-goal-edpa-defended2000")),
     ("goal adaptive EDPA: vs 300 -> vs 2000", committed("pi0-goal-edpa-adaptive"), here("pi0-goal-edpa-adaptive2000")),
+    ("goal defended 300: adaptive EDPA T = 300 -> T = 1500", committed("pi0-goal-edpa-adaptive"),
+     here("pi0-goal-edpa-adaptive1500")),
+    ("goal undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-goal-edpa"),
+     here("pi0-goal-edpa-adaptive1500")),
 ]
 for name, a, b in PAIRS:
     c = compare_paired(a, b)
