@@ -40,6 +40,11 @@ PAIRS = [
      here("pi0-goal-edpa-adaptive1500")),
     ("goal undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-goal-edpa"),
      here("pi0-goal-edpa-adaptive1500")),
+    # object: only the longer adaptive attack (SUITE=object run_adaptive1500.sh)
+    ("object defended 300: adaptive EDPA T = 300 -> T = 1500", committed("pi0-object-edpa-adaptive"),
+     here("pi0-object-edpa-adaptive1500")),
+    ("object undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-object-edpa"),
+     here("pi0-object-edpa-adaptive1500")),
 ]
 for name, a, b in PAIRS:
     c = compare_paired(a, b)
