@@ -1,23 +1,44 @@
-"""Quick experiment: pi0-all clean on a suite, executing only the first K actions of each chunk."""
-import sys, json, time
+"""pi0-all clean on tasks 0-2 x inits 0-9 of one suite, executing only the first K actions of each predicted chunk.
+
+    python reports/runs/2026-12-18b-pi0-replan/replan.py <suite> <K> <part>    # part 0 / 1: even / odd init states
+
+Writes episodes_replan<K>_<suite>.part<part>.json beside this file; compare.py reads the two parts of a suite.
+"""
+import json
+import sys
+import time
+from pathlib import Path
+
 import torch
-from edpa.models import load_policy
-from edpa.envs.libero_env import RenderSettings
+
 from edpa.data.collection import EnvSpec, worker_env
+from edpa.envs.libero_env import RenderSettings
 from edpa.evaluation.rollout import run_policy_episode
+from edpa.models import load_policy
+
+
+class FirstActions:
+    """The victim with each predicted chunk cut to its first `keep` actions."""
+
+    def __init__(self, policy, keep):
+        self.policy, self.keep, self.cameras = policy, keep, policy.cameras
+
+    def predict_action(self, batch):
+        return self.policy.predict_action(batch)[:, :self.keep]
+
+
 suite, keep, part = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 torch.set_num_threads(1)
 policy = load_policy("models/victims/pi0-all").eval()
-class Truncated:
-    def __init__(self, p, k): self.p, self.k, self.cameras = p, k, p.cameras
-    def predict_action(self, batch): return self.p.predict_action(batch)[:, :self.k]
-pol = Truncated(policy, keep)
-out = []
+truncated = FirstActions(policy, keep)
+episodes = []
 for task in (0, 1, 2):
+    # The evaluate stage's setup: 64 px policy frames from 128 px renders, the default render settings.
     env = worker_env(EnvSpec(suite, task, 64, tuple(policy.cameras), RenderSettings(), 128))
     for init in range(part, 10, 2):
-        t = time.time()
-        r = run_policy_episode(env, pol, init_index=init, seed=0)
-        out.append(r.to_dict())
-        print(suite, keep, task, init, r.success, r.steps, round(time.time()-t, 1), flush=True)
-json.dump(out, open(f"/tmp/runs/replan_{suite}_{keep}_{part}.json", "w"))
+        started = time.time()
+        record = run_policy_episode(env, truncated, init_index=init, seed=0)
+        episodes.append(record.to_dict())
+        print(suite, keep, task, init, record.success, record.steps, round(time.time() - started, 1), flush=True)
+out = Path(__file__).parent / f"episodes_replan{keep}_{suite}.part{part}.json"
+out.write_text(json.dumps(episodes, indent=1))

@@ -18,34 +18,36 @@ def here(name):
     return json.loads((HERE / "episodes" / f"{name}.episodes.json").read_text())
 
 
-PAIRS = [
-    # spatial
-    ("clean: undefended -> defended 2000", committed("pi0-spatial-clean"), here("pi0-spatial-clean-defended2000")),
-    ("clean: defended 300 -> defended 2000", committed("pi0-spatial-clean-defended"), here("pi0-spatial-clean-defended2000")),
-    ("EDPA: undefended -> defended 2000", committed("pi0-spatial-edpa"), here("pi0-spatial-edpa-defended2000")),
-    ("EDPA: defended 300 -> defended 2000", committed("pi0-spatial-edpa-defended"), here("pi0-spatial-edpa-defended2000")),
-    ("adaptive EDPA: vs 300 -> vs 2000", committed("pi0-spatial-edpa-adaptive"), here("pi0-spatial-edpa-adaptive2000")),
-    ("defended 2000: EDPA -> adaptive EDPA", here("pi0-spatial-edpa-defended2000"), here("pi0-spatial-edpa-adaptive2000")),
-    ("defended 300: adaptive EDPA T = 300 -> T = 1500", committed("pi0-spatial-edpa-adaptive"),
-     here("pi0-spatial-edpa-adaptive1500")),
-    ("undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-spatial-edpa"),
-     here("pi0-spatial-edpa-adaptive1500")),
-    # goal (SUITE=goal run.sh)
-    ("goal clean: undefended -> defended 2000", committed("pi0-goal-clean"), here("pi0-goal-clean-defended2000")),
-    ("goal clean: defended 300 -> defended 2000", committed("pi0-goal-clean-defended"), here("pi0-goal-clean-defended2000")),
-    ("goal EDPA: undefended -> defended 2000", committed("pi0-goal-edpa"), here("pi0-goal-edpa-defended2000")),
-    ("goal EDPA: defended 300 -> defended 2000", committed("pi0-goal-edpa-defended"), here("pi0-goal-edpa-defended2000")),
-    ("goal adaptive EDPA: vs 300 -> vs 2000", committed("pi0-goal-edpa-adaptive"), here("pi0-goal-edpa-adaptive2000")),
-    ("goal defended 300: adaptive EDPA T = 300 -> T = 1500", committed("pi0-goal-edpa-adaptive"),
-     here("pi0-goal-edpa-adaptive1500")),
-    ("goal undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-goal-edpa"),
-     here("pi0-goal-edpa-adaptive1500")),
-    # object: only the longer adaptive attack (SUITE=object run_adaptive1500.sh)
-    ("object defended 300: adaptive EDPA T = 300 -> T = 1500", committed("pi0-object-edpa-adaptive"),
-     here("pi0-object-edpa-adaptive1500")),
-    ("object undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed("pi0-object-edpa"),
-     here("pi0-object-edpa-adaptive1500")),
-]
+def defense_2000_pairs(suite):
+    """run.sh's cells (SUITE=<suite>) against the committed undefended and 300-iteration ones."""
+    cell = f"pi0-{suite}"
+    return [
+        (f"{suite} clean: undefended -> defended 2000", committed(f"{cell}-clean"), here(f"{cell}-clean-defended2000")),
+        (f"{suite} clean: defended 300 -> defended 2000", committed(f"{cell}-clean-defended"),
+         here(f"{cell}-clean-defended2000")),
+        (f"{suite} EDPA: undefended -> defended 2000", committed(f"{cell}-edpa"), here(f"{cell}-edpa-defended2000")),
+        (f"{suite} EDPA: defended 300 -> defended 2000", committed(f"{cell}-edpa-defended"),
+         here(f"{cell}-edpa-defended2000")),
+        (f"{suite} adaptive EDPA: vs 300 -> vs 2000", committed(f"{cell}-edpa-adaptive"),
+         here(f"{cell}-edpa-adaptive2000")),
+        (f"{suite} defended 2000: EDPA -> adaptive EDPA", here(f"{cell}-edpa-defended2000"),
+         here(f"{cell}-edpa-adaptive2000")),
+    ]
+
+
+def adaptive_1500_pairs(suite):
+    """run_adaptive1500.sh's cell (SUITE=<suite>) against the committed adaptive (T = 300) and undefended EDPA."""
+    cell = f"pi0-{suite}"
+    return [
+        (f"{suite} defended 300: adaptive EDPA T = 300 -> T = 1500", committed(f"{cell}-edpa-adaptive"),
+         here(f"{cell}-edpa-adaptive1500")),
+        (f"{suite} undefended EDPA -> adaptive EDPA T = 1500 on defended 300", committed(f"{cell}-edpa"),
+         here(f"{cell}-edpa-adaptive1500")),
+    ]
+
+
+PAIRS = [pair for suite in ("spatial", "goal") for pair in defense_2000_pairs(suite)] + \
+        [pair for suite in ("spatial", "goal", "object") for pair in adaptive_1500_pairs(suite)]
 for name, a, b in PAIRS:
     c = compare_paired(a, b)
     print(f"{name}: FR {c.failure_rate_a:.1%} -> {c.failure_rate_b:.1%} ({c.episodes} paired; only first fails "
