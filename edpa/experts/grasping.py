@@ -126,6 +126,46 @@ def _min_width_direction(points_xy: np.ndarray, n_angles: int = 90) -> tuple[flo
     return best
 
 
+OFF_CENTRE_STEP = 0.01  # m between off-centre across grasps along the object's long side
+OFF_CENTRE_KEEP = 0.02  # fingers' centre kept this far inside the long side's ends
+OFF_CENTRE_PENALTY = 0.5  # score units (one is a collision point): only wins when it removes collisions
+
+
+def along_offsets(points_xy: np.ndarray, centre: np.ndarray, yaw: float) -> list[float]:
+    """Offsets (m, nonzero, nearest first) of across grasps at ``yaw`` from ``centre`` along the
+    long side (perpendicular to the finger axis) that keep the fingers on the object."""
+    along = np.array([-np.sin(yaw), np.cos(yaw)])
+    proj = (points_xy - centre) @ along
+    low, high = float(proj.min()) + OFF_CENTRE_KEEP, float(proj.max()) - OFF_CENTRE_KEEP
+    steps = np.arange(OFF_CENTRE_STEP, max(abs(low), abs(high)) + 1e-9, OFF_CENTRE_STEP)
+    offsets = [s for step in steps for s in (step, -step) if low - 1e-9 <= s <= high + 1e-9]
+    return offsets
+
+
+# Edge pinch of a flat object (a plate). Its brim rises ~19 deg from the floor's edge to a 5 mm
+# high end face 1.3-1.8 cm above the table: the outer finger comes down just outside the edge, the
+# inner one on the floor (a finger over the brim would land on it); closing, the outer pad presses
+# the end face (its friction then holds the load up) and the inner finger wedges against the brim's
+# foot. Measured on libero_goal task 5: the 11.5 g plate lifts, hanging from the pinch.
+FLAT_MAX_HEIGHT = 0.025  # objects this low (and too wide for an across grasp) get edge pinches
+EDGE_GAP = 0.006  # outer pad's inner face this far outside the object's edge when open
+# Eef above the object's bottom: the finger meshes reach ~9.5 mm below the eef, the pads ~4.5 mm,
+# so the fingertips pass ~6 mm above the support (over a plate's 4.4 mm floor) and the outer pad's
+# lower edge is below the plate's end face (~1.3 cm up).
+EDGE_EEF_ABOVE_BOTTOM = 0.0155
+# The inner finger comes down onto the plate's floor (its top ~8 mm up, a little above the modelled
+# fingertips): own points this far above the fingertips are the floor it rests on, not a collision.
+EDGE_FLOOR_ALLOWANCE = 0.006
+
+
+def edge_grasp_xy(points_xy: np.ndarray, centre_xy: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """Eef xy for an edge pinch on the side ``direction`` (unit, outward) of a flat object: the open
+    outer finger's pad face ``EDGE_GAP`` beyond the object's farthest point that way, the finger
+    axis along ``direction`` (so the inner finger lands ~``2 * FINGER_INNER`` further in)."""
+    reach = float(np.max((points_xy - centre_xy) @ direction))
+    return centre_xy + direction * (reach + EDGE_GAP - FINGER_INNER)
+
+
 COMFORTABLE_REACH = 0.72  # m from the robot base (horizontal); beyond it grasps are penalised ...
 REACH_PENALTY_PER_M = 4.0  # ... by this much per metre (a score unit is one collision)
 
@@ -150,15 +190,18 @@ def plan_grasps(
     centre_xy = (own[:, :2].min(axis=0) + own[:, :2].max(axis=0)) / 2
     candidates: list[tuple[float, GraspPlan]] = []
 
-    def consider(position, yaw, kind, preference):
+    def consider(position, yaw, kind, preference, own_below=0.0):
+        """``own_below``: the object's own points up to this far above the fingertips do not count (the
+        floor an edge pinch's inner finger rests on)."""
         position = np.array(position, dtype=float)
         if position[2] - FINGERTIP_BELOW_EEF < floor + 0.001:
             position[2] = floor + FINGERTIP_BELOW_EEF + 0.001
         hits_other, clear_other = _swept_gripper_hits(others, position, yaw)
         # The object itself must not be under a finger either (that would be a missed approach).
-        hits_own, clear_own = _swept_gripper_hits(own, position, yaw)
+        hits_own, clear_own = _swept_gripper_hits(own, position + [0.0, 0.0, own_below], yaw)
         collisions = hits_other + hits_own
-        clearance = min(clear_other, clear_own)
+        # An edge pinch's fingers are next to the object by design: only the gap to others counts.
+        clearance = clear_other if own_below else min(clear_other, clear_own)
         plan = GraspPlan(position, float(yaw), kind, collisions, clearance)
         # Near the edge of the workspace the arm stalls centimetres short of the grasp (libero_spatial
         # task 6: the far rim of a bowl 0.8 m out, closed 3 cm too high): prefer what it reaches.
@@ -181,6 +224,14 @@ def plan_grasps(
             # Prefer grasping low enough to hold firmly, and little wrist rotation.
             preference = 0.05 * turn + 2.0 * abs(depth - 0.03)
             consider([centre[0], centre[1], pad_z], yaw, "across", preference)
+            for offset in along_offsets(slab[:, :2], centre, yaw):
+                # Off-centre along the object's long side, only when that clears what the centred
+                # hand hits (the penalty outweighs any clearance gain): a cream cheese box beside a
+                # tall milk carton (libero_10 task 1) is otherwise grasped leaned, with the arm
+                # stretched so far that it then cannot carry the box back (elbow at its limit).
+                along = np.array([-np.sin(yaw), np.cos(yaw)]) * offset
+                consider([centre[0] + along[0], centre[1] + along[1], pad_z], yaw, "across",
+                         preference + OFF_CENTRE_PENALTY + 5.0 * abs(offset))
 
     # Rim pinches around the wall of wide (hollow) objects, found in the object's own frame so a
     # bowl that rests tilted (half on a ramekin) still gets its real, tilted rim.
@@ -205,6 +256,18 @@ def plan_grasps(
             # Prefer the near side (shorter reach, hand not over the object) and high rim points.
             preference = 0.2 + 0.1 * (1.0 - float(u @ toward_robot)) - 5.0 * (grasp_world[2] - top)
             consider(grasp_world, yaw, "rim", preference)
+
+    if not depths and local_height <= FLAT_MAX_HEIGHT:
+        # A flat object too wide for an across grasp and too low for a rim pinch (a plate: a 2 mm
+        # floor and a ring of slanted brim boxes 1.9 cm high): pinch its edge, see `edge_grasp_xy`.
+        toward_robot = robot_base_xy - centre_xy
+        toward_robot /= max(np.linalg.norm(toward_robot), 1e-6)
+        for angle in np.linspace(-np.pi, np.pi, 24, endpoint=False):
+            u = np.array([np.cos(angle), np.sin(angle)])
+            xy = edge_grasp_xy(own[:, :2], centre_xy, u)
+            # Prefer the near side (shorter reach); collisions (a neighbour beside the edge) decide first.
+            consider([xy[0], xy[1], bottom + EDGE_EEF_ABOVE_BOTTOM], angle, "edge",
+                     0.2 + 0.1 * (1.0 - float(u @ toward_robot)), own_below=EDGE_FLOOR_ALLOWANCE)
 
     if not candidates or parts:
         # Nothing fits the whole object (a moka pot: body wider than the open gripper, no rim):

@@ -78,7 +78,9 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     logger.debug("step %d pick %s attempt %d: %s grasp at %s yaw %.2f (collisions %d, clearance %.3f)",
                  ctx.steps, obj, attempt, plan.kind, np.round(plan.position, 3), plan.yaw, plan.collisions, plan.clearance)
     # Something overhead (an opened drawer) in the way of the upright hand or of the lift: lean.
-    lean = overhang_lean(scene, obj, [plan] + [p for p in plans if p is not plan]) if choose is None else None
+    # Not for an edge pinch: its inner finger has to come down flat on the object's floor.
+    lean = (overhang_lean(scene, obj, [plan] + [p for p in plans if p is not plan])
+            if choose is None and plan.kind != "edge" else None)
     if lean is not None:
         held = yield from _leaned_pick(ctx, obj, *lean)
         return held
@@ -106,7 +108,9 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     hover_xy = np.array([grasp[0], grasp[1], ctx.eef_pos()[2]])
     yield from ctx.move(hover_xy, yaw=plan.yaw, pos_tol=0.008, yaw_tol=0.08, max_steps=30)
     yield from ctx.move(grasp, yaw=plan.yaw, pos_tol=0.004, yaw_tol=0.06, max_steps=45, speed=0.6)
-    yield from ctx.close_gripper()
+    # An edge pinch's inner finger travels ~3.5 cm to the brim and slows as it squeezes: lifted after
+    # the usual 18 steps, it had not closed yet and the plate stayed behind.
+    yield from ctx.close_gripper(max_steps=30 if plan.kind == "edge" else 18)
     start_z = scene.body_pos(obj)[2]
     lift = ctx.eef_pos() + np.array([0.0, 0.0, 0.07])
     yield from ctx.move(lift, pos_tol=0.015, max_steps=20, speed=0.7)
