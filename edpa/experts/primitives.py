@@ -87,7 +87,10 @@ def pick(ctx: SkillContext, obj: str, attempt: int = 0, support_z: float | None 
     grasp = ctx.jitter(plan.position, 0.05)
 
     # Hover so the open fingertips clear everything around the grasp, then go straight down.
-    local_top = clear_height(ctx, grasp[:2], grasp[:2], exclude=(), radius=0.07)
+    # An edge pinch goes down to the table beside the object, often by a fixture; the wrist turning on
+    # the way down there swept the open fingers onto a cabinet 7 cm off (libero_goal task 5): hover
+    # above everything within the hand's half-length instead, turn there, then go straight down.
+    local_top = clear_height(ctx, grasp[:2], grasp[:2], exclude=(), radius=HAND_HALF_LENGTH if plan.kind == "edge" else 0.07)
     hover = grasp.copy()
     hover[2] = max(grasp[2] + 0.06, local_top + FINGERTIP_BELOW_EEF + 0.03)
     yield from _rise_if_low(ctx, hover, exclude=())
