@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from edpa.experts.grasping import OFF_CENTRE_KEEP, along_offsets
+from edpa.experts.grasping import EDGE_GAP, FINGER_INNER, FINGER_OUTER, OFF_CENTRE_KEEP, along_offsets, edge_grasp_xy
 
 
 def _rect(half_x, half_y, step=0.005):
@@ -35,3 +35,18 @@ def test_offsets_follow_an_off_centre_slab():
     grasps = [-o for o in offsets]  # x of each grasp
     assert min(grasps) >= -0.03 + OFF_CENTRE_KEEP - 1e-9 and max(grasps) <= 0.07 - OFF_CENTRE_KEEP + 1e-9
     assert sorted(np.round(grasps, 3)) == pytest.approx([-0.01, 0.01, 0.02, 0.03, 0.04, 0.05])
+
+
+@pytest.mark.parametrize("angle", [0.0, 1.0, -2.6])
+def test_edge_pinch_straddles_the_edge_of_a_plate(angle):
+    # A plate of radius 6.8 cm (points on its outline and its floor) centred off the origin.
+    theta = np.linspace(-np.pi, np.pi, 360, endpoint=False)
+    centre = np.array([0.05, -0.03])
+    points = np.concatenate([centre + 0.068 * np.column_stack([np.cos(theta), np.sin(theta)]), _rect(0.03, 0.03) + centre])
+    u = np.array([np.cos(angle), np.sin(angle)])
+    eef = edge_grasp_xy(points, centre, u)
+    radial = float((eef - centre) @ u)
+    assert np.linalg.norm(eef - centre - radial * u) < 1e-9  # on the radius through the pinch
+    outer_pad, inner_pad = radial + FINGER_INNER, radial - FINGER_INNER
+    assert outer_pad == pytest.approx(0.068 + EDGE_GAP, abs=2e-4)  # outer finger just outside the edge
+    assert -0.03 < inner_pad - (FINGER_OUTER - FINGER_INNER) and inner_pad < 0.03  # inner finger over the floor
