@@ -225,10 +225,9 @@ def plan_grasps(
             preference = 0.05 * turn + 2.0 * abs(depth - 0.03)
             consider([centre[0], centre[1], pad_z], yaw, "across", preference)
             for offset in along_offsets(slab[:, :2], centre, yaw):
-                # Off-centre along the object's long side, only when that clears what the centred
-                # hand hits (the penalty outweighs any clearance gain): a cream cheese box beside a
-                # tall milk carton (libero_10 task 1) is otherwise grasped leaned, with the arm
-                # stretched so far that it then cannot carry the box back (elbow at its limit).
+                # Off-centre along the object's long side, only when that hits less than the centred
+                # hand (the penalty outweighs any clearance gain): a cream cheese box beside a tall
+                # milk carton (libero_10 task 1), grasped centred, has the hand's end in the carton.
                 along = np.array([-np.sin(yaw), np.cos(yaw)]) * offset
                 consider([centre[0] + along[0], centre[1] + along[1], pad_z], yaw, "across",
                          preference + OFF_CENTRE_PENALTY + 5.0 * abs(offset))

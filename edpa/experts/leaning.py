@@ -58,6 +58,22 @@ def object_sweep_hits(own: np.ndarray, overhead: np.ndarray, frame: np.ndarray) 
     return int((distance < SWEEP_MARGIN).sum())
 
 
+def hanging_points(points: np.ndarray, top_z: float, bottom_z: float, radius: float = 0.012,
+                   gap: float = 0.005) -> np.ndarray:
+    """Those of ``points`` above ``top_z`` with free space under them: no other point within
+    ``radius`` horizontally between ``bottom_z`` and ``gap`` below them (an opened drawer's bottom
+    over a bowl, not the upper part of a tall carton standing beside it)."""
+    high = points[points[:, 2] > top_z]
+    if len(high) == 0:
+        return high
+    tree = cKDTree(points[:, :2])
+    keep = np.zeros(len(high), dtype=bool)
+    for i, (point, near) in enumerate(zip(high, tree.query_ball_point(high[:, :2], radius))):
+        z = points[near, 2]
+        keep[i] = not np.any((z > bottom_z) & (z < point[2] - gap))
+    return high[keep]
+
+
 def upright_is_clear(own: np.ndarray, overhead: np.ndarray, plan: GraspPlan) -> bool:
     """Whether the upright hand comes down to ``plan`` and lifts the object (points ``own``)
     straight up without meeting the ``overhead`` points (a few grazed ones allowed)."""
@@ -76,7 +92,12 @@ def overhang_lean(scene, obj: str, plans: list[GraspPlan], max_plans: int = 12) 
     own = sample_geom_points(scene, object_geom_ids(scene, obj), spacing=0.01)
     others = obstacle_points(scene, exclude=(obj,))
     overhead = others[others[:, 2] > own[:, 2].max() + OVERHANG_ABOVE_TOP]
-    if upright_is_clear(own, overhead, plans[0]):
+    # Only a real overhang calls for the lean: a tall neighbour standing beside the object (a milk
+    # carton by a cream cheese box, libero_10 task 1) is met by the upright hand too, but leaning
+    # away from it there stretched the arm to its elbow limit and it could not carry the box back
+    # (the upright grasp, grazing the carton, works).
+    hanging = hanging_points(others, own[:, 2].max() + OVERHANG_ABOVE_TOP, own[:, 2].min())
+    if upright_is_clear(own, hanging, plans[0]):
         return None
     for angle in LEAN_ANGLES:
         for plan in plans[:max_plans]:

@@ -59,3 +59,16 @@ def test_upright_stays_when_the_overhang_only_grazes_the_rim():
     assert 0 < grazed <= GRAZE_POINTS
     assert upright_is_clear(bowl, grazing, plan)
     assert not upright_is_clear(bowl, _box([-0.03, -0.2, 1.055], [0.2, 0.2, 1.065]), plan)
+
+
+def test_hanging_points_keep_an_overhang_not_a_tall_neighbour():
+    from edpa.experts.leaning import hanging_points
+
+    table_z, top = 0.90, 0.95  # the object stands on the table up to `top`
+    carton = _box([0.10, 0.0, table_z], [0.16, 0.06, 1.05])  # standing beside it, taller
+    drawer_bottom = _box([-0.10, 0.0, 1.00], [-0.02, 0.08, 1.01])  # hanging over it, nothing beneath
+    points = np.concatenate([carton, drawer_bottom])
+    hanging = hanging_points(points, top + 0.02, table_z)
+    assert len(hanging) and np.all(hanging[:, 0] < 0.0)  # only the drawer's...
+    np.testing.assert_allclose(hanging[:, 2], 1.00)  # ...lowest layer: the upper one rests on it
+    assert len(hanging_points(carton, top + 0.02, table_z)) == 0
