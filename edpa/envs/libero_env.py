@@ -188,6 +188,13 @@ class LiberoEnv:
                 has_offscreen_renderer=False,
             )
         self._init_states: np.ndarray | None = None
+        # LIBERO appends its open/close and on/off joint samplers to this list on every model load (every hard
+        # reset) and never clears it, so the n-th reset of one env draws n extra joint positions from the seeded
+        # global RNG and places the fixtures (cabinets, stoves) differently: an episode depended on how many
+        # episodes its worker had run before (measured: 1.3 mm in qpos after the warm-up, 1.4 cm after 60
+        # steps, spatial task 4). Every reset starts from the list as the constructor left it, so each one
+        # sees exactly what the first reset of a fresh env sees.
+        self._property_initializers_after_construction = len(self.raw.env.object_property_initializers)
         self._configured_context = None
         self._carried_context = None
         self._context_assets: tuple | None = None  # `_asset_signature` of the model the context was carried to
@@ -230,6 +237,7 @@ class LiberoEnv:
         """
         if init_state_index is None and seed is None:
             raise ValueError("pass init_state_index (evaluation) or seed (new placements)")
+        del self.raw.env.object_property_initializers[self._property_initializers_after_construction:]
         self.raw.seed(int(seed if seed is not None else init_state_index))
         # LIBERO's reset rebuilds the simulator; the render context is carried over to it (see
         # `_keep_render_context_across_resets`).

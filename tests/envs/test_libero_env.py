@@ -133,3 +133,27 @@ def test_render_context_outlives_resets_and_draws_what_a_fresh_context_draws():
             (a, _), (b, _) = kept.step(action), fresh.step(action)
     kept.close()
     fresh.close()
+
+
+@pytest.mark.slow
+def test_an_episode_does_not_depend_on_the_episodes_its_env_ran_before():
+    # spatial task 4 starts with a cabinet drawer closed: LIBERO re-registers its joint sampler on every reset.
+    actions = np.random.default_rng(0).uniform(-0.5, 0.5, size=(20, 7))
+
+    def episode(env, init):
+        env.reset(init_state_index=init, render=False)
+        for action in actions:
+            env.step(action, render=False)
+        sim = env.raw.env.sim
+        return np.array(sim.model.body_pos), np.array(sim.data.qpos)
+
+    fresh = LiberoEnv(("spatial", 4), image_size=64, cameras=())
+    first = episode(fresh, 1)
+    fresh.close()
+    reused = LiberoEnv(("spatial", 4), image_size=64, cameras=())
+    episode(reused, 0)
+    for _ in range(2):
+        later = episode(reused, 1)
+        np.testing.assert_array_equal(later[0], first[0])
+        np.testing.assert_array_equal(later[1], first[1])
+    reused.close()
