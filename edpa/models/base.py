@@ -26,7 +26,7 @@ from safetensors.torch import load_model, save_model
 from torch import nn
 from transformers import PreTrainedModel, PreTrainedTokenizerFast
 
-from edpa.models.augmentation import random_shift
+from edpa.models.augmentation import random_erasing, random_shift
 from edpa.models.configuration import PolicyConfig
 from edpa.models.normalization import ActionStats
 from edpa.models.tokenizer import default_tokenizer
@@ -189,7 +189,7 @@ class VLAPolicy(nn.Module):
     # ----- the victim's own interface -------------------------------------------------------------------
     def loss(self, batch: Mapping[str, Any], *, augment: bool = False) -> torch.Tensor:
         """Training loss on a batch; `augment` applies the training-time augmentation (random shift of every
-        camera; OFT also drops proprio if its config asks)."""
+        camera, random erasing where the config asks; proprio dropout where the config asks)."""
         raise NotImplementedError
 
     def predict_action(self, observation: Mapping[str, Any]) -> torch.Tensor:
@@ -229,7 +229,10 @@ class VLAPolicy(nn.Module):
         for camera in self.cameras:
             self._check_images(observation[camera], camera)
             image = observation[camera].to(device=device, dtype=torch.float32)
-            images[camera] = random_shift(image, self.config.random_shift_pixels) if augment else image
+            if augment:
+                image = random_shift(image, self.config.random_shift_pixels)
+                image = random_erasing(image, self.config.random_erasing_prob, self.config.random_erasing_max_area)
+            images[camera] = image
         proprio = observation["proprio"]
         if not isinstance(proprio, torch.Tensor) or proprio.ndim != 2 or proprio.shape[1] != PROPRIO_DIM:
             raise ValueError(

@@ -41,6 +41,12 @@ class PolicyConfig:
     Training:
         random_shift_pixels: maximum random shift (pad-and-crop, per image) of the training-time
             augmentation in `loss(batch, augment=True)`. Default 8 (at 128 px, as the prototype).
+        random_erasing_prob: probability that each training camera image gets one rectangle of uniform noise
+            (Random Erasing, Zhong et al. 2020) in `loss(batch, augment=True)`, after the shift. A deviation
+            from the originals, whose pretraining on large, cluttered robot datasets makes them tolerate
+            an occluding square (the paper's OpenVLA loses ~15-20 points to a random patch); small victims
+            trained on 20 clean demos per task do not. Default 0.0 (off, the originals' recipes).
+        random_erasing_max_area: largest erased fraction of the image (the smallest is 0.02). Default 0.1.
         init_seed: seed of the random weight initialisation. Default 0.
     """
 
@@ -59,6 +65,8 @@ class PolicyConfig:
     backbone_kv_heads: int = 4
     backbone_mlp_width: int = 512
     random_shift_pixels: int = 8
+    random_erasing_prob: float = 0.0
+    random_erasing_max_area: float = 0.1
     init_seed: int = 0
 
     def __post_init__(self) -> None:
@@ -108,6 +116,10 @@ class PolicyConfig:
             raise ValueError(
                 f"random_shift_pixels must lie in [0, image_size / 2), got {self.random_shift_pixels}"
             )
+        if not 0.0 <= self.random_erasing_prob <= 1.0:
+            raise ValueError(f"random_erasing_prob must lie in [0, 1], got {self.random_erasing_prob}")
+        if not 0.02 <= self.random_erasing_max_area < 1.0:
+            raise ValueError(f"random_erasing_max_area must lie in [0.02, 1), got {self.random_erasing_max_area}")
 
     @property
     def num_patches(self) -> int:

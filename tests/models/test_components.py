@@ -18,7 +18,7 @@ from edpa.models import (
     make_model,
 )
 from edpa.models.attention import block_attention_mask, positions_from_valid
-from edpa.models.augmentation import random_shift
+from edpa.models.augmentation import random_erasing, random_shift
 from edpa.models.tokenizer import SPECIAL_TOKENS
 
 
@@ -160,6 +160,38 @@ def test_random_shift_translates_each_image():
         ]
         assert len(matches) == 1
     assert not torch.equal(shifted, images)
+
+
+def test_random_erasing_replaces_one_rectangle_per_chosen_image():
+    images = torch.full((64, 3, 32, 32), 0.5)
+    erased = random_erasing(images, 0.5, 0.1, generator=torch.Generator().manual_seed(0))
+    changed = (erased != images).any(dim=1)  # [B, H, W]: where the noise landed
+    touched = changed.flatten(1).any(dim=1)
+    assert 15 < int(touched.sum()) < 49  # about half of the 64 images
+    assert torch.equal(erased[~touched], images[~touched])
+    for mask in changed[touched]:
+        rows, cols = torch.nonzero(mask.any(dim=1)).flatten(), torch.nonzero(mask.any(dim=0)).flatten()
+        box = (rows.max() - rows.min() + 1) * (cols.max() - cols.min() + 1)
+        # One rectangle: the changed pixels fill their bounding box (noise equal to 0.5 has probability 0).
+        assert int(mask.sum()) == int(box)
+        assert 0.02 * 32 * 32 * 0.6 <= int(box) <= 0.1 * 32 * 32 * 1.4  # area range, up to rounding of the sides
+    assert erased.min() >= 0 and erased.max() <= 1
+    assert not torch.equal(images, erased) and torch.equal(images, torch.full_like(images, 0.5))  # input kept
+
+
+def test_random_erasing_off_draws_nothing_and_checks_its_arguments():
+    generator = torch.Generator().manual_seed(3)
+    images = torch.rand(4, 3, 8, 8)
+    assert random_erasing(images, 0.0, 0.1, generator=generator) is images
+    assert torch.equal(generator.get_state(), torch.Generator().manual_seed(3).get_state())
+    with pytest.raises(ValueError, match="probability"):
+        random_erasing(images, 1.5, 0.1)
+    with pytest.raises(ValueError, match="min_area <= max_area"):
+        random_erasing(images, 0.5, 0.01)
+    with pytest.raises(ValueError, match=r"\[B, C, H, W\]"):
+        random_erasing(images[0], 0.5, 0.1)
+    with pytest.raises(ValueError, match="random_erasing_prob"):
+        make_config("openvla", {"random_erasing_prob": 2.0})
 
 
 def test_block_attention_mask_conventions():

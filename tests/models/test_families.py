@@ -226,6 +226,22 @@ def test_openvla_previous_token_noise_corrupts_only_the_teacher_forced_inputs(ba
         tiny("openvla", previous_token_noise=1.5)
 
 
+@pytest.mark.parametrize("family", FAMILIES)
+def test_random_erasing_reaches_the_training_images_only(family, batch):
+    erasing = tiny(family, random_erasing_prob=1.0, random_shift_pixels=0)
+    plain = tiny(family, random_erasing_prob=0.0, random_shift_pixels=0)
+    seen = {}
+    for name, model in (("erasing", erasing), ("plain", plain)):
+        torch.manual_seed(0)
+        seen[name] = model._read_observation(batch, augment=True)[0]
+        assert all(torch.equal(image, batch[camera].float())
+                   for camera, image in model._read_observation(batch, augment=False)[0].items())
+    for camera in erasing.cameras:
+        assert torch.equal(seen["plain"][camera], batch[camera].float())
+        changed = (seen["erasing"][camera] != batch[camera]).flatten(1).any(dim=1)
+        assert changed.all()  # probability 1: every image of every camera gets its rectangle
+
+
 def test_openvla_bin_label_sigma_soft_targets_by_hand(batch):
     smooth = tiny("openvla", bin_label_sigma=2.0, random_shift_pixels=0)
     targets = smooth._target_tokens(batch)
