@@ -66,10 +66,10 @@ train:
     # 2026-12-14-openvla-wrist/). A deviation from OpenVLA, which sees the third-person view only.
     # bin_label_sigma (soft targets over neighbouring bins) left at 0: sigma 4 bins gave 4/30 clean on spatial at
     # 1,800 steps, the one-hot victim 9/30 at 5,400 (reports/runs/2026-12-17b-openvla-soft-targets/).
-    # random_erasing_prob 0.5 (Random Erasing, Zhong et al. 2020: a noise rectangle of 2-10% of the frame in half
-    # the training images): without it a 5% random patch failed 96.7% of session 28's spatial episodes (clean
-    # 60.0%), where the paper's pretrained OpenVLA loses ~15-20 points (session 29, README "Deviations").
-    openvla: {wrist_camera: true, random_erasing_prob: 0.5}
+    # random_erasing_prob (Random Erasing, a noise rectangle of 2-10% of the frame) left at 0: at 0.5 the spatial
+    # victim solved 6/30 clean episodes (without it 12/30, session 28, other demo bytes) and a random patch still failed 93.3%
+    # (reports/runs/2026-12-20-openvla-random-erasing/).
+    openvla: {wrist_camera: true}
 
 evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i
