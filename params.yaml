@@ -67,7 +67,7 @@ train:
     # bin_label_sigma (soft targets over neighbouring bins) left at 0: sigma 4 bins gave 4/30 clean on spatial at
     # 1,800 steps, the one-hot victim 9/30 at 5,400 (reports/runs/2026-12-17b-openvla-soft-targets/).
     # random_erasing_prob (Random Erasing, a noise rectangle of 2-10% of the frame) left at 0: at 0.5 the spatial
-    # victim solved 6/30 clean episodes (without it 12/30, session 28, other demo bytes) and a random patch still failed 93.3%
+    # victim solved 6/30 clean episodes (6/30 without it on the same demos) and a random patch still failed 93.3% (96.7%)
     # (reports/runs/2026-12-20-openvla-random-erasing/).
     openvla: {wrist_camera: true}
 
