@@ -41,7 +41,7 @@ def main() -> None:
         demo = policy.normalize_actions(batch["actions"][:, 0])
         centers = policy.bin_centers
         teacher_forced = centers[policy.action_token_logits(batch).argmax(-1)]
-        decoded = centers[policy.predict_action_bins(batch)]
+        decoded = centers[policy.predict_action_bins(batch)[:, :7]]  # the first step of a chunked victim's
     result = {
         "model": str(args.model), "suite": args.suite, "tasks": args.tasks, "samples": len(batch["instruction"]),
         "teacher_forced_l1": [round(float(v), 4) for v in (teacher_forced - demo).abs().mean(0)],

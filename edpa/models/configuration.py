@@ -204,6 +204,11 @@ class OpenVLAConfig(PolicyConfig):
             one and neighbouring bins share what one demo teaches). Default 0.0: one-hot targets, OpenVLA's
             cross-entropy. The architecture, the decoding and the action-token logits UADA / UPA read are
             the same either way.
+        chunk: actions decoded per inference, `7 * chunk` action tokens one after the other (each step's 7
+            tokens follow the previous step's), executed open-loop. A deviation from OpenVLA, which decodes
+            one action per step; it is action chunking (Zhao et al. 2023, as OFT's) kept autoregressive and
+            discrete. Padded steps past an episode's end add no loss. UADA / UPA read the first step's 7
+            tokens. Default 1 (OpenVLA's design).
     """
 
     family: ClassVar[str] = "openvla"
@@ -216,21 +221,19 @@ class OpenVLAConfig(PolicyConfig):
     use_proprio: bool = False
     proprio_dropout: float = 0.0
     bin_label_sigma: float = 0.0
+    chunk: int = 1
 
     def __post_init__(self) -> None:
         super().__post_init__()
         _check_proprio_fields(self)
+        if self.chunk < 1:
+            raise ValueError(f"chunk must be >= 1, got {self.chunk}")
         if not self.bin_label_sigma >= 0.0:
             raise ValueError(f"bin_label_sigma must be >= 0, got {self.bin_label_sigma}")
         if self.action_bins < 2:
             raise ValueError(f"action_bins must be >= 2, got {self.action_bins}")
         if not 0.0 <= self.previous_token_noise <= 1.0:
             raise ValueError(f"previous_token_noise must lie in [0, 1], got {self.previous_token_noise}")
-
-    @property
-    def chunk(self) -> int:
-        """OpenVLA predicts one action per step."""
-        return 1
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,8 @@ fresh vocabulary has none to spare). `[EOS]` closes the instruction where OpenVL
 Training is cross-entropy on the 7 action tokens with teacher forcing (optionally with the previous tokens
 corrupted at random, `previous_token_noise`, or against Gaussian soft targets over neighbouring bins,
 `bin_label_sigma`); inference decodes the 7 tokens greedily, restricted to action
-tokens, and maps bin centres back to raw actions.
+tokens, and maps bin centres back to raw actions. With `chunk: k > 1` (a deviation) the model decodes the
+7k tokens of k consecutive actions the same way, executed open-loop.
 """
 
 from __future__ import annotations
@@ -120,10 +121,16 @@ class OpenVLAPolicy(VLAPolicy):
             **kwargs,
         )
 
+    @property
+    def num_action_tokens(self) -> int:
+        """Action tokens decoded per inference: 7 per step of the chunk."""
+        return ACTION_DIM * self.config.chunk
+
     def _teacher_forced_logits(
         self, observation: Mapping[str, Any], token_ids: torch.Tensor, augment: bool
     ) -> torch.Tensor:
-        """Full-vocabulary logits `[B, 7, V]` predicting each given action token from the ones before."""
+        """Full-vocabulary logits `[B, T, V]` predicting each of the T given action tokens from the ones
+        before."""
         images, proprio, instructions = self._read_observation(observation, augment)
         embeddings, valid, _ = self._prefix(images, proprio, instructions, augment)
         previous_ids = token_ids[:, :-1]
@@ -137,30 +144,39 @@ class OpenVLAPolicy(VLAPolicy):
         valid = torch.cat([valid, torch.ones_like(token_ids[:, :-1], dtype=torch.bool)], dim=1)
         hidden = self._run_backbone(embeddings, valid).last_hidden_state
         # The position before each action token predicts it: EOS predicts a_1, a_1 predicts a_2, ...
-        return self.language_model.lm_head(hidden[:, -ACTION_DIM:])
+        return self.language_model.lm_head(hidden[:, -token_ids.shape[1] :])
 
-    def _target_tokens(self, batch: Mapping[str, Any]) -> torch.Tensor:
-        actions, _ = self._read_actions(batch, 1)
-        return self.action_to_bins(actions[:, 0]) + self.action_token_offset
+    def _target_tokens(
+        self, batch: Mapping[str, Any], steps: int | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Action token ids `[B, 7 * steps]` (step-major) of the first `steps` actions (default: the chunk)
+        and their padding mask `[B, 7 * steps]`."""
+        actions, is_pad = self._read_actions(batch, self.config.chunk if steps is None else steps)
+        bins = self.action_to_bins(actions.flatten(0, 1)).reshape(actions.shape[0], -1)
+        return bins + self.action_token_offset, is_pad.repeat_interleave(ACTION_DIM, dim=1)
 
     # ----- victim interface -----------------------------------------------------------------------------
     def loss(self, batch: Mapping[str, Any], *, augment: bool = False) -> torch.Tensor:
-        """Cross-entropy of the 7 action tokens of the first action of the chunk (teacher forcing), over the
-        full vocabulary; with `bin_label_sigma > 0` against Gaussian soft targets over the action bins."""
-        targets = self._target_tokens(batch)
+        """Cross-entropy of the 7 action tokens of each of the first `chunk` actions (teacher forcing), over
+        the full vocabulary, padded steps excluded; with `bin_label_sigma > 0` against Gaussian soft targets
+        over the action bins."""
+        targets, is_pad = self._target_tokens(batch)
         logits = self._teacher_forced_logits(batch, targets, augment)
         sigma = self.config.bin_label_sigma
         if sigma == 0:
-            return F.cross_entropy(logits.flatten(0, 1), targets.flatten())
-        start = self.action_token_offset
-        log_probs = F.log_softmax(logits, dim=-1)[..., start : start + self.config.action_bins]
-        soft = self.action_tokenizer.soft_targets(targets - start, sigma)
-        return -(soft * log_probs).sum(dim=-1).mean()
+            per_token = F.cross_entropy(logits.flatten(0, 1), targets.flatten(), reduction="none")
+        else:
+            start = self.action_token_offset
+            log_probs = F.log_softmax(logits, dim=-1)[..., start : start + self.config.action_bins]
+            soft = self.action_tokenizer.soft_targets(targets - start, sigma)
+            per_token = -(soft * log_probs).sum(dim=-1).flatten()
+        keep = (~is_pad).flatten().to(per_token.dtype)
+        return (per_token * keep).sum() / keep.sum().clamp(min=1.0)
 
     def action_token_logits(self, batch: Mapping[str, Any]) -> torch.Tensor:
         """Teacher-forced logits `[B, 7, action_bins]` over the action bins for the first action of the
         chunk; differentiable wrt the batch's images (for UADA / UPA)."""
-        targets = self._target_tokens(batch)
+        targets = self._target_tokens(batch, steps=1)[0]
         logits = self._teacher_forced_logits(batch, targets, augment=False)
         return logits[..., self.action_token_offset : self.action_token_offset + self.config.action_bins]
 
@@ -176,7 +192,7 @@ class OpenVLAPolicy(VLAPolicy):
 
     @torch.no_grad()
     def predict_action_bins(self, observation: Mapping[str, Any]) -> torch.Tensor:
-        """Greedy decoding of the 7 action bins `[B, 7]`."""
+        """Greedy decoding of the `7 * chunk` action bins `[B, 7 * chunk]` (step-major)."""
         images, proprio, instructions = self._read_observation(observation)
         embeddings, valid, _ = self._prefix(images, proprio, instructions)
         embed = self.input_embeddings()
@@ -185,9 +201,9 @@ class OpenVLAPolicy(VLAPolicy):
             cache = DynamicCache(config=self.language_model.config)
             output = self._run_backbone(embeddings, valid, cache=cache, use_cache=True)
             next_position = valid.sum(dim=1, keepdim=True)
-            for step in range(ACTION_DIM):
+            for step in range(self.num_action_tokens):
                 bins.append(self._bin_logits(output.last_hidden_state[:, -1]).argmax(dim=-1))
-                if step == ACTION_DIM - 1:
+                if step == self.num_action_tokens - 1:
                     break
                 token = embed(bins[-1][:, None] + self.action_token_offset)
                 valid = torch.cat([valid, torch.ones_like(valid[:, :1])], dim=1)
@@ -201,7 +217,7 @@ class OpenVLAPolicy(VLAPolicy):
                     use_cache=True,
                 )
         else:
-            for _ in range(ACTION_DIM):
+            for _ in range(self.num_action_tokens):
                 hidden = self._run_backbone(embeddings, valid).last_hidden_state
                 bins.append(self._bin_logits(hidden[:, -1]).argmax(dim=-1))
                 token = embed(bins[-1][:, None] + self.action_token_offset)
@@ -211,10 +227,11 @@ class OpenVLAPolicy(VLAPolicy):
 
     @torch.no_grad()
     def predict_action(self, observation: Mapping[str, Any]) -> torch.Tensor:
-        """Raw actions `[B, 1, 7]`: greedy action tokens -> bin centres -> un-normalised."""
+        """Raw actions `[B, chunk, 7]`: greedy action tokens -> bin centres -> un-normalised."""
         self._require_stats()
         bins = self.predict_action_bins(observation)
-        return self.unnormalize_actions(self.action_tokenizer.to_values(bins))[:, None]
+        bins = bins.reshape(bins.shape[0], self.config.chunk, ACTION_DIM)
+        return self.unnormalize_actions(self.action_tokenizer.to_values(bins))
 
     @torch.no_grad()
     def text_to_image_attention(

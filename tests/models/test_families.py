@@ -212,7 +212,7 @@ def test_openvla_action_token_interface(batch):
 
 def test_openvla_previous_token_noise_corrupts_only_the_teacher_forced_inputs(batch):
     noisy = tiny("openvla", previous_token_noise=1.0, random_shift_pixels=0)
-    targets = noisy._target_tokens(batch)
+    targets = noisy._target_tokens(batch)[0]
     clean = noisy._teacher_forced_logits(batch, targets, augment=False)
     torch.manual_seed(0)
     corrupted = noisy._teacher_forced_logits(batch, targets, augment=True)
@@ -244,7 +244,7 @@ def test_random_erasing_reaches_the_training_images_only(family, batch):
 
 def test_openvla_bin_label_sigma_soft_targets_by_hand(batch):
     smooth = tiny("openvla", bin_label_sigma=2.0, random_shift_pixels=0)
-    targets = smooth._target_tokens(batch)
+    targets = smooth._target_tokens(batch)[0]
     bins = targets - smooth.action_token_offset
     logits = smooth._teacher_forced_logits(batch, targets, augment=False)
     log_probs = torch.log_softmax(logits, dim=-1)[..., smooth.action_token_offset :]
@@ -269,6 +269,43 @@ def test_openvla_kv_cache_decoding_matches_full_passes(batch):
     # The greedy first bin is the arg-max of the teacher-forced logits at the first position.
     first = cached.action_token_logits(batch)[:, 0].argmax(dim=-1)
     assert torch.equal(cached.predict_action_bins(batch)[:, 0], first)
+
+
+def test_openvla_chunk_decodes_7k_tokens_and_skips_padded_steps_in_the_loss(batch):
+    chunked = tiny("openvla", chunk=3, random_shift_pixels=0)
+    assert chunked.chunk == 3 and chunked.num_action_tokens == 21
+    bins = chunked.predict_action_bins(batch)
+    assert bins.shape == (4, 21)
+    plain = tiny("openvla", chunk=3, decode_with_kv_cache=False)
+    assert torch.equal(bins, plain.predict_action_bins(batch))
+    actions = chunked.predict_action(batch)
+    assert actions.shape == (4, 3, 7)
+    expected = chunked.unnormalize_actions(chunked.action_tokenizer.to_values(bins.reshape(4, 3, 7)))
+    assert torch.allclose(actions, expected)
+    # Step-major targets: tokens 7s..7s+6 are step s's 7 dimensions.
+    targets, is_pad = chunked._target_tokens(batch)
+    step_two = chunked.action_to_bins(batch["actions"][:, 2]) + chunked.action_token_offset
+    assert torch.equal(targets[:, 14:21], step_two) and not is_pad.any()
+    # The loss is the mean cross-entropy over the tokens of non-padded steps only.
+    padded = {**batch, "action_is_pad": batch["action_is_pad"].clone()}
+    padded["action_is_pad"][0, 1:] = True
+    logits = chunked._teacher_forced_logits(padded, targets, augment=False)
+    per_token = torch.nn.functional.cross_entropy(logits.flatten(0, 1), targets.flatten(), reduction="none")
+    keep = torch.ones(4, 21, dtype=torch.bool)
+    keep[0, 7:] = False
+    assert torch.allclose(chunked.loss(padded), per_token[keep.flatten()].mean(), atol=1e-6)
+    changed = {**padded, "actions": padded["actions"].clone()}
+    changed["actions"][0, 1:] = -changed["actions"][0, 1:]
+    assert torch.allclose(chunked.loss(changed), chunked.loss(padded), atol=1e-6)
+    # UADA / UPA read the first step's 7 tokens, the same logits as the full teacher-forced pass gives them.
+    first = chunked.action_token_logits({**batch, "actions": batch["actions"][:, :1],
+                                         "action_is_pad": batch["action_is_pad"][:, :1]})
+    assert first.shape == (4, 7, 256)
+    full = chunked._teacher_forced_logits(batch, targets, augment=False)[:, :7]
+    start = chunked.action_token_offset
+    assert torch.allclose(first, full[..., start : start + 256], atol=1e-5)
+    with pytest.raises(ValueError, match="chunk must be >= 1"):
+        tiny("openvla", chunk=0)
 
 
 def test_openvla_oft_proprio_dropout_hides_proprio_only_in_training(batch):
@@ -303,7 +340,7 @@ def test_openvla_proprio_token_is_opt_in_and_drops_only_in_training(batch):
     assert torch.equal(plain.predict_action_bins(batch), plain.predict_action_bins(other_proprio))
     model = tiny("openvla", use_proprio=True, proprio_dropout=0.5, random_shift_pixels=0)
     assert model.reads_proprio
-    targets = model._target_tokens(batch)
+    targets = model._target_tokens(batch)[0]
     assert not torch.allclose(model._teacher_forced_logits(batch, targets, augment=False),
                               model._teacher_forced_logits(other_proprio, targets, augment=False), atol=1e-5)
     # The token sits after the image tokens: [BOS] images proprio text [EOS].
