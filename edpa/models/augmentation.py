@@ -5,6 +5,8 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
+RANDOM_ERASING_MIN_AREA = 0.02  # smallest erased fraction of the image (Zhong et al.'s s_l)
+
 
 def random_shift(
     images: torch.Tensor, max_shift: int, generator: torch.Generator | None = None
@@ -34,7 +36,7 @@ def random_erasing(
     images: torch.Tensor,
     probability: float,
     max_area: float,
-    min_area: float = 0.02,
+    min_area: float = RANDOM_ERASING_MIN_AREA,
     aspect_ratio: tuple[float, float] = (0.3, 3.3),
     generator: torch.Generator | None = None,
 ) -> torch.Tensor:

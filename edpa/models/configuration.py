@@ -16,6 +16,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
+from edpa.models.augmentation import RANDOM_ERASING_MIN_AREA
+
 VISION_BACKBONES = ("siglip", "dinov2", "dinosiglip")
 
 
@@ -118,8 +120,9 @@ class PolicyConfig:
             )
         if not 0.0 <= self.random_erasing_prob <= 1.0:
             raise ValueError(f"random_erasing_prob must lie in [0, 1], got {self.random_erasing_prob}")
-        if not 0.02 <= self.random_erasing_max_area < 1.0:
-            raise ValueError(f"random_erasing_max_area must lie in [0.02, 1), got {self.random_erasing_max_area}")
+        if not RANDOM_ERASING_MIN_AREA <= self.random_erasing_max_area < 1.0:
+            raise ValueError(f"random_erasing_max_area must lie in [{RANDOM_ERASING_MIN_AREA}, 1), "
+                             f"got {self.random_erasing_max_area}")
 
     @property
     def num_patches(self) -> int:
