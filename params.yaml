@@ -69,6 +69,9 @@ train:
     # random_erasing_prob (Random Erasing, a noise rectangle of 2-10% of the frame) left at 0: at 0.5 the spatial
     # victim solved 6/30 clean episodes (6/30 without it on the same demos) and a random patch still failed 93.3% (96.7%)
     # (reports/runs/2026-12-20-openvla-random-erasing/).
+    # chunk (7 x k action tokens decoded autoregressively, k actions executed open-loop) left at 1: chunk 8 solved
+    # 2/30 clean spatial episodes, with previous_token_noise 0.5 / 1.0 7/30 / 6/30, the one-step control 6/30
+    # (reports/runs/2026-12-21-openvla-chunk/).
     openvla: {wrist_camera: true}
 
 evaluate:
