@@ -212,6 +212,9 @@ class OpenVLAConfig(PolicyConfig):
             one action per step; it is action chunking (Zhao et al. 2023, as OFT's) kept autoregressive and
             discrete. Padded steps past an episode's end add no loss. UADA / UPA read the first step's 7
             tokens. Default 1 (OpenVLA's design).
+        action_decoding: "argmax" (OpenVLA: each arm dimension is its greedy bin's centre) or "expected" (the
+            softmax-weighted mean of the bin centres, a regression-like readout of the same logits; the gripper
+            stays the arg-max bin). Decoding always feeds the arg-max tokens back. Default "argmax".
     """
 
     family: ClassVar[str] = "openvla"
@@ -225,10 +228,13 @@ class OpenVLAConfig(PolicyConfig):
     proprio_dropout: float = 0.0
     bin_label_sigma: float = 0.0
     chunk: int = 1
+    action_decoding: str = "argmax"
 
     def __post_init__(self) -> None:
         super().__post_init__()
         _check_proprio_fields(self)
+        if self.action_decoding not in ("argmax", "expected"):
+            raise ValueError(f"action_decoding must be 'argmax' or 'expected', got {self.action_decoding!r}")
         if self.chunk < 1:
             raise ValueError(f"chunk must be >= 1, got {self.chunk}")
         if not self.bin_label_sigma >= 0.0:

@@ -191,21 +191,22 @@ class OpenVLAPolicy(VLAPolicy):
         )
 
     @torch.no_grad()
-    def predict_action_bins(self, observation: Mapping[str, Any]) -> torch.Tensor:
-        """Greedy decoding of the `7 * chunk` action bins `[B, 7 * chunk]` (step-major)."""
+    def _greedy_bin_logits(self, observation: Mapping[str, Any]) -> torch.Tensor:
+        """Bin logits `[B, 7 * chunk, action_bins]` of greedy decoding: each position's arg-max bin is fed back
+        as the next input token."""
         images, proprio, instructions = self._read_observation(observation)
         embeddings, valid, _ = self._prefix(images, proprio, instructions)
         embed = self.input_embeddings()
-        bins = []
+        logits = []
         if self.config.decode_with_kv_cache:
             cache = DynamicCache(config=self.language_model.config)
             output = self._run_backbone(embeddings, valid, cache=cache, use_cache=True)
             next_position = valid.sum(dim=1, keepdim=True)
             for step in range(self.num_action_tokens):
-                bins.append(self._bin_logits(output.last_hidden_state[:, -1]).argmax(dim=-1))
+                logits.append(self._bin_logits(output.last_hidden_state[:, -1]))
                 if step == self.num_action_tokens - 1:
                     break
-                token = embed(bins[-1][:, None] + self.action_token_offset)
+                token = embed(logits[-1].argmax(dim=-1)[:, None] + self.action_token_offset)
                 valid = torch.cat([valid, torch.ones_like(valid[:, :1])], dim=1)
                 # One new query that sees every valid key so far (including itself).
                 mask = additive_mask(valid[:, None, :], token.dtype)
@@ -219,19 +220,30 @@ class OpenVLAPolicy(VLAPolicy):
         else:
             for _ in range(self.num_action_tokens):
                 hidden = self._run_backbone(embeddings, valid).last_hidden_state
-                bins.append(self._bin_logits(hidden[:, -1]).argmax(dim=-1))
-                token = embed(bins[-1][:, None] + self.action_token_offset)
+                logits.append(self._bin_logits(hidden[:, -1]))
+                token = embed(logits[-1].argmax(dim=-1)[:, None] + self.action_token_offset)
                 embeddings = torch.cat([embeddings, token], dim=1)
                 valid = torch.cat([valid, torch.ones_like(valid[:, :1])], dim=1)
-        return torch.stack(bins, dim=1)
+        return torch.stack(logits, dim=1)
+
+    @torch.no_grad()
+    def predict_action_bins(self, observation: Mapping[str, Any]) -> torch.Tensor:
+        """Greedy decoding of the `7 * chunk` action bins `[B, 7 * chunk]` (step-major)."""
+        return self._greedy_bin_logits(observation).argmax(dim=-1)
 
     @torch.no_grad()
     def predict_action(self, observation: Mapping[str, Any]) -> torch.Tensor:
-        """Raw actions `[B, chunk, 7]`: greedy action tokens -> bin centres -> un-normalised."""
+        """Raw actions `[B, chunk, 7]`: greedy action tokens -> bin centres (or, with `action_decoding:
+        "expected"`, the softmax-weighted mean bin centre of the six arm dimensions) -> un-normalised."""
         self._require_stats()
-        bins = self.predict_action_bins(observation)
-        bins = bins.reshape(bins.shape[0], self.config.chunk, ACTION_DIM)
-        return self.unnormalize_actions(self.action_tokenizer.to_values(bins))
+        logits = self._greedy_bin_logits(observation)
+        logits = logits.reshape(logits.shape[0], self.config.chunk, ACTION_DIM, -1)
+        values = self.action_tokenizer.to_values(logits.argmax(dim=-1))
+        if self.config.action_decoding == "expected":
+            expected = logits.softmax(dim=-1) @ self.bin_centers
+            # The gripper stays the arg-max bin: a mean of open and close would half-close it.
+            values = torch.cat([expected[..., : ACTION_DIM - 1], values[..., ACTION_DIM - 1 :]], dim=-1)
+        return self.unnormalize_actions(values)
 
     @torch.no_grad()
     def text_to_image_attention(

@@ -308,6 +308,22 @@ def test_openvla_chunk_decodes_7k_tokens_and_skips_padded_steps_in_the_loss(batc
         tiny("openvla", chunk=0)
 
 
+def test_openvla_expected_decoding_reads_the_mean_bin_of_the_arm_and_the_argmax_gripper(batch):
+    greedy = tiny("openvla", chunk=2)
+    expected = tiny("openvla", chunk=2, action_decoding="expected")
+    logits = greedy._greedy_bin_logits(batch).reshape(4, 2, 7, 256)
+    # Same weights, same greedy token path: the two differ only in how the six arm dimensions are read out.
+    assert torch.equal(expected.predict_action_bins(batch), greedy.predict_action_bins(batch))
+    centers = greedy.bin_centers
+    arm = (logits.softmax(dim=-1) * centers).sum(dim=-1)[..., :6]
+    gripper = centers[logits.argmax(dim=-1)][..., 6:]
+    assert torch.allclose(expected.predict_action(batch), expected.unnormalize_actions(torch.cat([arm, gripper], -1)),
+                          atol=1e-5)
+    assert torch.allclose(greedy.predict_action(batch), greedy.unnormalize_actions(centers[logits.argmax(dim=-1)]))
+    with pytest.raises(ValueError, match="action_decoding must be"):
+        tiny("openvla", action_decoding="mean")
+
+
 def test_openvla_oft_proprio_dropout_hides_proprio_only_in_training(batch):
     model = tiny("openvla_oft", proprio_dropout=0.5, random_shift_pixels=0)
     other_proprio = {**batch, "proprio": batch["proprio"] + 1.0}
