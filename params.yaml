@@ -71,7 +71,9 @@ train:
     # (reports/runs/2026-12-20-openvla-random-erasing/).
     # chunk (7 x k action tokens decoded autoregressively, k actions executed open-loop) left at 1: chunk 8 solved
     # 2/30 clean spatial episodes, with previous_token_noise 0.5 / 1.0 7/30 / 6/30, the one-step control 6/30
-    # (reports/runs/2026-12-21-openvla-chunk/).
+    # (reports/runs/2026-12-21-openvla-chunk/). action_decoding: expected (mean bin of the arm dimensions) lifted
+    # the noise-1.0 chunk-8 victim from 6/30 to 22/30 clean (p = 1.5e-4; outside DVC, same run record): not yet
+    # the default, since the one-step victim with it is not measured.
     openvla: {wrist_camera: true}
 
 evaluate:
