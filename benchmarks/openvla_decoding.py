@@ -18,6 +18,7 @@ import torch
 from edpa.data import DemoDataset, demo_files
 from edpa.io import write_json
 from edpa.models import load_policy
+from edpa.models.base import ACTION_DIM
 
 
 def main() -> None:
@@ -41,7 +42,7 @@ def main() -> None:
         demo = policy.normalize_actions(batch["actions"][:, 0])
         centers = policy.bin_centers
         teacher_forced = centers[policy.action_token_logits(batch).argmax(-1)]
-        decoded = centers[policy.predict_action_bins(batch)[:, :7]]  # the first step of a chunked victim's
+        decoded = centers[policy.predict_action_bins(batch)[:, :ACTION_DIM]]  # a chunked victim's first step
     result = {
         "model": str(args.model), "suite": args.suite, "tasks": args.tasks, "samples": len(batch["instruction"]),
         "teacher_forced_l1": [round(float(v), 4) for v in (teacher_forced - demo).abs().mean(0)],

@@ -1,9 +1,10 @@
 """python paired.py A B  (paths, or REV:path for a git revision): only_a_fails / only_b_fails / p."""
 import json, subprocess, sys
+from pathlib import Path
 from edpa.evaluation.paired import compare_paired
 def load(spec):
     if ":" in spec and not spec.startswith("/"):
-        text = subprocess.run(["git", "show", spec], capture_output=True, text=True, check=True, cwd="/work/main").stdout
+        text = subprocess.run(["git", "show", spec], capture_output=True, text=True, check=True, cwd=Path(__file__).resolve().parents[4]).stdout
     else:
         text = open(spec).read()
     data = json.loads(text)
