@@ -34,6 +34,8 @@ from edpa.models.vision import VisionEncoder
 
 PROPRIO_DIM = 8
 ACTION_DIM = 7
+# LIBERO's action layout: 6 arm dimensions (delta position, delta axis-angle), then the gripper (-1 open, +1 close).
+GRIPPER_DIM = ACTION_DIM - 1
 CONFIG_FILE = "config.json"
 WEIGHTS_FILE = "model.safetensors"
 TOKENIZER_DIR = "tokenizer"

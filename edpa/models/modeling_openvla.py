@@ -25,7 +25,7 @@ from transformers import DynamicCache, LlamaConfig, LlamaForCausalLM, PreTrained
 
 from edpa.models.action_tokenizer import ActionTokenizer
 from edpa.models.attention import additive_mask, block_attention_mask, positions_from_valid
-from edpa.models.base import ACTION_DIM, VLAPolicy, eager_attention, text_rows_to_image_columns
+from edpa.models.base import ACTION_DIM, GRIPPER_DIM, VLAPolicy, eager_attention, text_rows_to_image_columns
 from edpa.models.configuration import OpenVLAConfig
 
 
@@ -242,7 +242,7 @@ class OpenVLAPolicy(VLAPolicy):
         if self.config.action_decoding == "expected":
             expected = logits.softmax(dim=-1) @ self.bin_centers
             # The gripper stays the arg-max bin: a mean of open and close would half-close it.
-            values = torch.cat([expected[..., : ACTION_DIM - 1], values[..., ACTION_DIM - 1 :]], dim=-1)
+            values = torch.cat([expected[..., :GRIPPER_DIM], values[..., GRIPPER_DIM:]], dim=-1)
         return self.unnormalize_actions(values)
 
     @torch.no_grad()
