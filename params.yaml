@@ -35,8 +35,8 @@ train:
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4
     warmup_steps: 50
-  finetune_openvla:        # openvla's per-suite fine-tune: 1800 steps gave it 7/30 clean on spatial (openvla_oft 25/30);
-    steps: 5400            # 5400 gave 9/30 (evaluate@openvla-spatial, session 14): steps are not what it lacks
+  finetune_openvla:        # openvla's per-suite fine-tune. The one-step arg-max victim: 1800 steps 7/30 clean on spatial,
+    steps: 1800            # 5400 9/30 (session 14); the chunked victim with the expected readout: 22/30 at 1800
     batch_size: 32
     lr: 3.0e-4
     warmup_steps: 50
@@ -69,12 +69,14 @@ train:
     # random_erasing_prob (Random Erasing, a noise rectangle of 2-10% of the frame) left at 0: at 0.5 the spatial
     # victim solved 6/30 clean episodes (6/30 without it on the same demos) and a random patch still failed 93.3% (96.7%)
     # (reports/runs/2026-12-20-openvla-random-erasing/).
-    # chunk (7 x k action tokens decoded autoregressively, k actions executed open-loop) left at 1: chunk 8 solved
-    # 2/30 clean spatial episodes, with previous_token_noise 0.5 / 1.0 7/30 / 6/30, the one-step control 6/30
-    # (reports/runs/2026-12-21-openvla-chunk/). action_decoding: expected (mean bin of the arm dimensions) lifted
-    # the noise-1.0 chunk-8 victim from 6/30 to 22/30 clean (p = 1.5e-4; outside DVC, same run record): not yet
-    # the default, since the one-step victim with it is not measured.
-    openvla: {wrist_camera: true}
+    # chunk: 8 actions (56 tokens, executed open-loop), previous_token_noise: 1.0 (every teacher-forced previous
+    # token replaced by a random bin, so no token leans on the ones before it), action_decoding: expected (the
+    # softmax-weighted mean bin of the six arm dimensions, the gripper's arg-max bin): spatial, 30 paired episodes,
+    # base on spatial's demos, 1,800 fine-tune steps (reports/runs/2026-12-21-openvla-chunk/, 2026-12-21b-openvla-
+    # readout/): this victim 22/30 clean, the same weights read by arg-max 6/30 (p = 1.5e-4); one action per step
+    # with the readout 2/30 (noise 0) and 11/30 (noise 1.0), both p <= 0.001 against it; chunk 8 by arg-max 2/30.
+    # Deviations from OpenVLA (one action per step, arg-max tokens); the 7 tokens per step and the 256 bins stay.
+    openvla: {wrist_camera: true, chunk: 8, previous_token_noise: 1.0, action_decoding: expected}
 
 evaluate:
   episodes_per_task: 10    # episode i starts from LIBERO's fixed init state i

@@ -33,7 +33,8 @@ train:
   vit_patch_size: null
   random_shift_pixels: null
   models: {openvla: {}, openvla_oft: {}, pi0: {}}  # the families' own designs; params.yaml's overrides (openvla_oft proprio dropout,
-                           # openvla wrist camera) are what our small victims needed to read their cameras
+                           # openvla wrist camera, chunk, previous-token noise, expected readout) are what our small
+                           # victims needed to read their cameras and solve the tasks
 
 evaluate:
   episodes_per_task: 50    # the paper: 10 tasks x 50 episodes x 3 seeds

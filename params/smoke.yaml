@@ -34,7 +34,7 @@ train:
   models:
     openvla: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,
               backbone_heads: 2, backbone_kv_heads: 2, backbone_mlp_width: 64, action_bins: 32,
-              wrist_camera: true}
+              wrist_camera: true, chunk: 8, previous_token_noise: 1.0, action_decoding: expected}
     openvla_oft: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,
                   backbone_heads: 2, backbone_kv_heads: 2, backbone_mlp_width: 64}
     pi0: {vision_width: 32, vision_depth: 1, vision_heads: 2, backbone_width: 32, backbone_depth: 1,
