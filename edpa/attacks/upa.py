@@ -27,17 +27,11 @@ import torch.nn.functional as F
 
 from edpa.attacks.base import AttackRequirements
 from edpa.attacks.whitebox import WhiteBoxPatchAttack
+from edpa.models.action_tokenizer import expected_normalized_action
 
 __all__ = ["expected_normalized_action", "upa_loss", "UPA"]
 
 TRANSLATION_DIMS = 3
-
-
-def expected_normalized_action(logits: torch.Tensor, bin_centers: torch.Tensor) -> torch.Tensor:
-    """``[B, D, K] -> [B, D]``: Σ_k softmax(logits)_k · bin_centers_k."""
-    if logits.shape[-1] != bin_centers.shape[-1]:
-        raise ValueError(f"{logits.shape[-1]} logits per dimension but {bin_centers.shape[-1]} bin centres")
-    return logits.float().softmax(dim=-1) @ bin_centers.to(logits.device, torch.float32)
 
 
 def upa_loss(predicted: torch.Tensor, target: torch.Tensor, alpha: float = 0.8, beta: float = 0.2

@@ -12,6 +12,14 @@ from __future__ import annotations
 import torch
 
 
+def expected_normalized_action(logits: torch.Tensor, bin_centers: torch.Tensor) -> torch.Tensor:
+    """``[..., K] -> [...]``: Σ_k softmax(logits)_k · bin_centers_k, the softmax-expected normalised value (UPA's
+    differentiable prediction, and `openvla`'s `action_decoding: "expected"` readout)."""
+    if logits.shape[-1] != bin_centers.shape[-1]:
+        raise ValueError(f"{logits.shape[-1]} logits per dimension but {bin_centers.shape[-1]} bin centres")
+    return logits.float().softmax(dim=-1) @ bin_centers.to(logits.device, torch.float32)
+
+
 class ActionTokenizer:
     """Maps normalised action values in [-1, 1] to bin indices in [0, n_bins) and back to bin centres."""
 

@@ -23,7 +23,7 @@ import torch.nn.functional as F
 from torch import nn
 from transformers import DynamicCache, LlamaConfig, LlamaForCausalLM, PreTrainedTokenizerFast
 
-from edpa.models.action_tokenizer import ActionTokenizer
+from edpa.models.action_tokenizer import ActionTokenizer, expected_normalized_action
 from edpa.models.attention import additive_mask, block_attention_mask, positions_from_valid
 from edpa.models.base import ACTION_DIM, GRIPPER_DIM, VLAPolicy, eager_attention, text_rows_to_image_columns
 from edpa.models.configuration import OpenVLAConfig
@@ -240,7 +240,7 @@ class OpenVLAPolicy(VLAPolicy):
         logits = logits.reshape(logits.shape[0], self.config.chunk, ACTION_DIM, -1)
         values = self.action_tokenizer.to_values(logits.argmax(dim=-1))
         if self.config.action_decoding == "expected":
-            expected = logits.softmax(dim=-1) @ self.bin_centers
+            expected = expected_normalized_action(logits, self.bin_centers)
             # The gripper stays the arg-max bin: a mean of open and close would half-close it.
             values = torch.cat([expected[..., :GRIPPER_DIM], values[..., GRIPPER_DIM:]], dim=-1)
         return self.unnormalize_actions(values)
