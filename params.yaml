@@ -112,6 +112,11 @@ defense:                   # adversarial fine-tuning of the visual encoder (Algo
   trainable: encoder
   families: [openvla, openvla_oft]   # per-suite victims (the paper defends openvla only; issue: all three)
   pi0_suites: [spatial, object, goal, long]   # pi0 has one victim, pi0-all, defended per suite
+  # openvla's chunked victim at the shared 300 iterations, lr 1e-5: EDPA 76.7 -> 86.7% (no protection); at 3,000
+  # iterations, lr 1e-4: EDPA 76.7 -> 43.3% (11 / 1 paired, p = 0.006), clean 26.7 -> 30.0%, adaptive EDPA 86.7%
+  # (spatial, 30 episodes; reports/runs/2026-12-21c-openvla-defense-budget/). ~23 min per suite here.
+  per_family:
+    openvla: {lr: 1.0e-4, iterations: 3000}
 
 transfer:                  # cross-dataset: EDPA patches made on `source`, evaluated on `targets`
   source: spatial

@@ -95,6 +95,9 @@ def _check(condition: bool, key: str, message: str) -> None:
 # ---------------------------------------------------------------------------------------------------
 # Sections
 
+# What `defense.per_family` may override: the optimisation budget and loss, not which victims are defended.
+_PER_FAMILY_FIELDS = ("alpha2", "lr", "iterations", "reset_every", "inner_steps", "batch_size", "trainable")
+
 
 @dataclass(frozen=True)
 class EnvParams:
@@ -272,6 +275,9 @@ class DefenseParams:
     # cannot filter one.
     families: list[str] = field(default_factory=lambda: ["openvla", "openvla_oft"])
     pi0_suites: list[str] = field(default_factory=lambda: ["spatial", "object", "goal", "long"])
+    # Per-family overrides of the fields above (e.g. {openvla: {lr: 1.0e-4, iterations: 3000}}): families differ
+    # in how fast their encoder keeps up with the running patch. Read through `for_family`.
+    per_family: dict = field(default_factory=dict)
 
     def __post_init__(self):
         _check(0.0 <= self.alpha2 <= 1.0, "alpha2", f"must be in [0, 1], got {self.alpha2}")
@@ -282,6 +288,20 @@ class DefenseParams:
             _check(family != "pi0", "families",
                    "pi0 has one victim for all suites (pi0-all); list the suites to defend it on in "
                    "defense.pi0_suites instead")
+        for family, overrides in self.per_family.items():
+            where = f"per_family.{family}"
+            _check(family in FAMILIES, "per_family", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
+            _check(isinstance(overrides, dict), where, f"must be a mapping of defense fields, got {overrides!r}")
+            unknown = [key for key in overrides if key not in _PER_FAMILY_FIELDS]
+            _check(not unknown, f"{where}.{unknown[0] if unknown else ''}",
+                   f"cannot be set per family; allowed: {', '.join(_PER_FAMILY_FIELDS)}")
+            from_dict(DefenseParams, overrides, where)  # the same types and ranges as the shared fields
+
+    def for_family(self, family: str) -> DefenseParams:
+        """The settings `family`'s defense runs with: the shared fields, then `per_family[family]`, which wins."""
+        overrides = self.per_family.get(family, {})
+        coerced = from_dict(DefenseParams, overrides)  # e.g. `lr: 1` in YAML becomes the float 1.0
+        return dataclasses.replace(self, **{key: getattr(coerced, key) for key in overrides})
 
 
 @dataclass(frozen=True)

@@ -39,7 +39,7 @@ def main(family: str, suite: str, adaptive_name: str | None = typer.Option(
 
     p = load_params(params)
     check_suite(suite)
-    d, a = p.defense, p.attack
+    d, a = p.defense.for_family(family), p.attack
     device = resolve_device(a.device)
     torch.set_num_threads(p.train.threads)
     policy = load_policy(victim_dir(models, family, suite)).to(device)
@@ -57,7 +57,8 @@ def main(family: str, suite: str, adaptive_name: str | None = typer.Option(
     write_history_csv(plots_dir / f"{family}-{suite}.csv", result.history)
     write_json(metrics_dir / f"{family}-{suite}.json", {
         "family": family, "suite": suite, "iterations": d.iterations, "alpha2": d.alpha2, "lr": d.lr,
-        "trainable": d.trainable, "final_loss": result.history[-1].get("loss") if result.history else None,
+        "reset_every": d.reset_every, "trainable": d.trainable,
+        "final_loss": result.history[-1].get("loss") if result.history else None,
     })
     write_timing(metrics_dir / f"{family}-{suite}.json", time.perf_counter() - started)
     if adaptive_name is not None:

@@ -31,7 +31,9 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
         f"({p.collect.demos_per_task} per task); images {p.env.image_size} px.",
         f"EDPA: T = {p.attack.iterations} iterations (paper: 50,000), batch {p.attack.batch_size}, "
         f"alpha1 = {p.attack.alpha1}, patch area {p.attack.area_fraction:.2%}; defense: {p.defense.iterations} "
-        f"iterations (paper: 50,000), alpha2 = {p.defense.alpha2}.",
+        f"iterations (paper: 50,000), alpha2 = {p.defense.alpha2}, lr {p.defense.lr:g}"
+        + "".join(f"; {family}: " + ", ".join(f"{key} = {value}" for key, value in overrides.items())
+                  for family, overrides in p.defense.per_family.items()) + ".",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
     ]
     if p.train.models:

@@ -33,6 +33,12 @@ def test_paper_profile_loads():
         ({"defense": {"families": ["openvla_oft"]}}, "defense.families: must include openvla while baselines"),
         ({"train": {"families": ["openvla", "pi0"]}}, "defense.families: defends 'openvla_oft', which train.families"),
         ({"train": {"families": ["openvla", "openvla_oft"]}}, "defense.pi0_suites: defends 'pi0', which train"),
+        ({"defense": {"per_family": {"openvla_x": {}}}}, "defense.per_family: unknown family 'openvla_x'"),
+        ({"defense": {"per_family": {"openvla": {"families": []}}}},
+         "defense.per_family.openvla.families: cannot be set per family; allowed: alpha2, lr"),
+        ({"defense": {"per_family": {"openvla": {"lr": "fast"}}}}, "defense.per_family.openvla.lr: expected a number"),
+        ({"defense": {"per_family": {"pi0": {"alpha2": 2.0}}}}, "defense.per_family.pi0.alpha2: must be in \\[0, 1\\]"),
+        ({"defense": {"per_family": {"pi0": 3}}}, "defense.per_family.pi0: must be a mapping"),
     ],
 )
 def test_bad_params_name_the_key(data, message):
@@ -56,3 +62,11 @@ def test_model_config_applies_shared_train_params_and_lets_family_overrides_win(
     assert params.model_config("pi0") == {"image_size": 64, "patch_size": 8, "random_shift_pixels": 4}
     # Unset shared params leave each family's own default in place.
     assert from_dict(Params, {"env": {"image_size": 64}}).model_config("pi0") == {"image_size": 64}
+
+
+def test_defense_per_family_overrides_win_for_that_family_only():
+    params = from_dict(Params, {"defense": {"lr": 1e-5, "iterations": 300,
+                                            "per_family": {"openvla": {"lr": 1e-4, "iterations": 3000}}}})
+    openvla, pi0 = params.defense.for_family("openvla"), params.defense.for_family("pi0")
+    assert (openvla.lr, openvla.iterations, openvla.alpha2) == (1e-4, 3000, 0.5)
+    assert (pi0.lr, pi0.iterations) == (1e-5, 300)

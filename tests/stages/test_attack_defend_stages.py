@@ -91,3 +91,15 @@ def test_random_baseline_takes_an_area_override_validated_like_params(tmp_path, 
         baseline_stage.main("random", "spatial", name="r-bad", family="openvla_oft", area=0.9, **out, **dirs)
     assert exit_info.value.code == 2 and "area_fraction" in capsys.readouterr().err
     assert not (tmp_path / "patches/r-bad.safetensors").exists()
+
+
+def test_defend_stage_runs_the_family_override_of_the_defense_budget(tmp_path):
+    dirs = workspace(tmp_path)
+    dirs["params"].write_text(dirs["params"].read_text().replace(
+        "defense: {pi0_suites: [], iterations: 2, batch_size: 2}",
+        "defense: {pi0_suites: [], iterations: 2, batch_size: 2, per_family: {openvla_oft: {iterations: 3, lr: 1}}}"))
+    defend_stage.main("openvla_oft", "spatial", plots_dir=tmp_path / "plots", metrics_dir=tmp_path / "metrics",
+                      **dirs)
+    metrics = json.loads((tmp_path / "metrics/openvla_oft-spatial.json").read_text())
+    assert (metrics["iterations"], metrics["lr"]) == (3, 1.0)
+    assert len((tmp_path / "plots/openvla_oft-spatial.csv").read_text().splitlines()) == 1 + 3  # header + rows
