@@ -98,8 +98,8 @@ def test_defend_stage_runs_the_family_override_of_the_defense_budget(tmp_path):
     dirs["params"].write_text(dirs["params"].read_text().replace(
         "defense: {pi0_suites: [], iterations: 2, batch_size: 2}",
         "defense: {pi0_suites: [], iterations: 2, batch_size: 2, per_family: {openvla_oft: {iterations: 3, lr: 1}}}"))
-    defend_stage.main("openvla_oft", "spatial", plots_dir=tmp_path / "plots", metrics_dir=tmp_path / "metrics",
-                      **dirs)
+    defend_stage.main("openvla_oft", "spatial", adaptive_name=None, plots_dir=tmp_path / "plots",
+                      metrics_dir=tmp_path / "metrics", **dirs)
     metrics = json.loads((tmp_path / "metrics/openvla_oft-spatial.json").read_text())
     assert (metrics["iterations"], metrics["lr"]) == (3, 1.0)
     assert len((tmp_path / "plots/openvla_oft-spatial.csv").read_text().splitlines()) == 1 + 3  # header + rows
