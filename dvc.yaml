@@ -276,7 +276,14 @@ stages:
       - env.image_size
       - train.threads
       - attack
-      - defense
+      - defense.alpha2
+      - defense.lr
+      - defense.iterations
+      - defense.reset_every
+      - defense.inner_steps
+      - defense.batch_size
+      - defense.trainable
+      - defense.per_family.${item.family}   # by family: one family's budget change reruns only its defenses
     outs:
       - models/defended/${item.family}-${item.suite}
       - patches/adaptive-${item.family}-${item.suite}.safetensors
@@ -303,7 +310,14 @@ stages:
       - env.image_size
       - train.threads
       - attack
-      - defense
+      - defense.alpha2
+      - defense.lr
+      - defense.iterations
+      - defense.reset_every
+      - defense.inner_steps
+      - defense.batch_size
+      - defense.trainable
+      - defense.per_family.pi0
     outs:
       - models/defended/pi0-${item.suite}
       - patches/adaptive-pi0-${item.suite}.safetensors

@@ -115,8 +115,10 @@ defense:                   # adversarial fine-tuning of the visual encoder (Algo
   # openvla's chunked victim at the shared 300 iterations, lr 1e-5: EDPA 76.7 -> 86.7% (no protection); at 3,000
   # iterations, lr 1e-4: EDPA 76.7 -> 43.3% (11 / 1 paired, p = 0.006), clean 26.7 -> 30.0%, adaptive EDPA 86.7%
   # (spatial, 30 episodes; reports/runs/2026-12-21c-openvla-defense-budget/). ~23 min per suite here.
-  per_family:
+  per_family:              # one entry per family ({} = the shared fields): defend@<family> depends on its own entry
     openvla: {lr: 1.0e-4, iterations: 3000}
+    openvla_oft: {}
+    pi0: {}
 
 transfer:                  # cross-dataset: EDPA patches made on `source`, evaluated on `targets`
   source: spatial

@@ -70,6 +70,7 @@ defense:
   trainable: encoder
   families: [openvla, openvla_oft]
   pi0_suites: [spatial, object, goal, long]
+  per_family: {openvla: {}, openvla_oft: {}, pi0: {}}   # one entry per family (dvc.yaml's defend deps)
 
 transfer:
   source: spatial

@@ -75,6 +75,7 @@ defense:
   trainable: encoder
   families: [openvla, openvla_oft]
   pi0_suites: [spatial, object]
+  per_family: {openvla: {}, openvla_oft: {}, pi0: {}}   # one entry per family (dvc.yaml's defend deps)
 
 transfer:
   source: spatial

@@ -33,7 +33,7 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
         f"alpha1 = {p.attack.alpha1}, patch area {p.attack.area_fraction:.2%}; defense: {p.defense.iterations} "
         f"iterations (paper: 50,000), alpha2 = {p.defense.alpha2}, lr {p.defense.lr:g}"
         + "".join(f"; {family}: " + ", ".join(f"{key} = {value}" for key, value in overrides.items())
-                  for family, overrides in p.defense.per_family.items()) + ".",
+                  for family, overrides in p.defense.per_family.items() if overrides) + ".",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
     ]
     if p.train.models:

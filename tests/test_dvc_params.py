@@ -50,6 +50,13 @@ def test_dvc_yaml_declares_params():
     assert {"attack", "train.vit_patch_size", "env.image_size"} <= declared_params()
     profile = yaml.safe_load((REPO / "params.yaml").read_text())
     assert {f"train.models.{family}" for family in ("openvla", "openvla_oft", "pi0")} <= declared_params(profile)
+    assert {f"defense.per_family.{family}" for family in ("openvla", "openvla_oft", "pi0")} <= declared_params(profile)
+    # A family's defense budget is not a dependency of another family's defense stages.
+    stages = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]
+    for name in ("defend", "defend_pi0"):
+        assert "defense" not in stages[name]["params"]
+        assert [key for key in stages[name]["params"] if key.startswith("defense.per_family")] == [
+            "defense.per_family.pi0" if name == "defend_pi0" else "defense.per_family.${item.family}"]
 
 
 @pytest.mark.parametrize("profile", PROFILES)
