@@ -31,7 +31,7 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
         f"({p.collect.demos_per_task} per task); images {p.env.image_size} px.",
         f"EDPA: T = {p.attack.iterations} iterations (paper: 50,000), batch {p.attack.batch_size}, "
         f"alpha1 = {p.attack.alpha1}, patch area {p.attack.area_fraction:.2%}; defense: {p.defense.iterations} "
-        f"iterations (paper: 50,000), alpha2 = {p.defense.alpha2}, lr {p.defense.lr:g}"
+        f"iterations (the paper gives none), alpha2 = {p.defense.alpha2}, lr {p.defense.lr:g} (paper: 1e-05)"
         + "".join(f"; {family}: " + ", ".join(f"{key} = {value}" for key, value in overrides.items())
                   for family, overrides in p.defense.per_family.items() if overrides) + ".",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
@@ -39,7 +39,7 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
     if p.train.models:
         # e.g. openvla's wrist camera: a reader of the tables must know which victims deviate from the design
         overrides = "; ".join(f"{family}: " + ", ".join(f"{key} = {value}" for key, value in config.items())
-                              for family, config in p.train.models.items())
+                              for family, config in p.train.models.items() if config)
         notes.append(f"Per-family config overrides (`train.models`; README *Deviations*): {overrides}.")
     if p.evaluate.max_steps:
         notes.append(f"Episodes cut at {p.evaluate.max_steps} steps instead of the suites' limits (220-520): a smoke "

@@ -33,3 +33,14 @@ def test_attention_figures_for_one_and_two_camera_openvla(tmp_path, wrist_camera
     for layer in ("first", "last"):
         assert (tmp_path / "plots" / f"attention_{layer}_layer.png").stat().st_size > 0
     assert (tmp_path / "plots" / "example_frame_edpa.png").is_file()
+
+
+def test_profile_notes_name_the_defense_budget_and_each_family_override():
+    params = load_params(ROOT / "params.yaml")
+    (notes,) = [note for note in report.profile_notes(params, []) if note.startswith("EDPA:")]
+    assert f"defense: {params.defense.iterations} iterations" in notes
+    for family, overrides in params.defense.per_family.items():
+        if overrides:
+            assert f"{family}: " + ", ".join(f"{k} = {v}" for k, v in overrides.items()) in notes
+        else:
+            assert f"; {family}: " not in notes  # a family with no override is not listed
