@@ -36,7 +36,7 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
                   for family, overrides in p.defense.per_family.items() if overrides) + ".",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
     ]
-    if p.train.models:
+    if any(p.train.models.values()):
         # e.g. openvla's wrist camera: a reader of the tables must know which victims deviate from the design
         overrides = "; ".join(f"{family}: " + ", ".join(f"{key} = {value}" for key, value in config.items())
                               for family, config in p.train.models.items() if config)
