@@ -21,6 +21,12 @@ from edpa.report import (RunSettings, build_summary, plot_ablation, plot_attenti
                          write_summary, write_tables)
 
 
+def _family_overrides(per_family: dict) -> list[str]:
+    """`family: key = value, ...` for each family with a non-empty override mapping."""
+    return [f"{family}: " + ", ".join(f"{key} = {value}" for key, value in overrides.items())
+            for family, overrides in per_family.items() if overrides]
+
+
 def profile_notes(p, rows: list[dict]) -> list[str]:
     episodes = sorted({r["episodes"] for r in rows})
     notes = [
@@ -32,14 +38,12 @@ def profile_notes(p, rows: list[dict]) -> list[str]:
         f"EDPA: T = {p.attack.iterations} iterations (paper: 50,000), batch {p.attack.batch_size}, "
         f"alpha1 = {p.attack.alpha1}, patch area {p.attack.area_fraction:.2%}; defense: {p.defense.iterations} "
         f"iterations (the paper gives none), alpha2 = {p.defense.alpha2}, lr {p.defense.lr:g} (paper: 1e-05)"
-        + "".join(f"; {family}: " + ", ".join(f"{key} = {value}" for key, value in overrides.items())
-                  for family, overrides in p.defense.per_family.items() if overrides) + ".",
+        + "".join(f"; {entry}" for entry in _family_overrides(p.defense.per_family)) + ".",
         f"Ablations on suite {p.ablation.suite} only (the paper averages over four suites).",
     ]
     if any(p.train.models.values()):
         # e.g. openvla's wrist camera: a reader of the tables must know which victims deviate from the design
-        overrides = "; ".join(f"{family}: " + ", ".join(f"{key} = {value}" for key, value in config.items())
-                              for family, config in p.train.models.items() if config)
+        overrides = "; ".join(_family_overrides(p.train.models))
         notes.append(f"Per-family config overrides (`train.models`; README *Deviations*): {overrides}.")
     if p.evaluate.max_steps:
         notes.append(f"Episodes cut at {p.evaluate.max_steps} steps instead of the suites' limits (220-520): a smoke "
