@@ -19,7 +19,7 @@ import typer
 
 from _common import ParamsError, load_params, one_line_errors, victim_dir, write_timing
 from edpa.envs import check_suite
-from edpa.evaluation import Condition, evaluate_conditions, summarize
+from edpa.evaluation import Condition, evaluate_conditions, fingerprint, summarize
 from edpa.io import write_json
 
 
@@ -67,6 +67,7 @@ def main(family: str, suite: str, cell: list[str] = typer.Option(None, help="NAM
     if len({c.name for c in cells}) != len(cells):
         raise ParamsError(f"two cells share a name: {[c.name for c in cells]}")
     policy_dir = policy or victim_dir(models, family, suite)
+    victim = fingerprint(policy_dir)
     started = time.perf_counter()
     records = evaluate_conditions(
         str(policy_dir), suite, p.tasks, p.evaluate.episodes_per_task, p.evaluate.seeds,
@@ -77,12 +78,13 @@ def main(family: str, suite: str, cell: list[str] = typer.Option(None, help="NAM
         render_size=p.env.render_size)
     wall = time.perf_counter() - started
     for c, cell_records in zip(cells, records):
-        write_cell(c, family, suite, cell_records, p, metrics_dir, episodes_dir)
+        write_cell(c, family, suite, cell_records, p, metrics_dir, episodes_dir, victim=victim)
         write_timing(metrics_dir / f"{c.name}.json", wall / len(cells), workers=p.evaluate.workers,
                      executor=p.evaluate.executor, cells_in_pass=len(cells))
 
 
-def write_cell(cell: Cell, family: str, suite: str, records, p, metrics_dir: Path, episodes_dir: Path) -> None:
+def write_cell(cell: Cell, family: str, suite: str, records, p, metrics_dir: Path, episodes_dir: Path, *,
+               victim: str) -> None:
     patch_area = alpha1 = None
     if cell.patch is not None:
         from edpa.attacks.patch import load_patches
@@ -97,6 +99,8 @@ def write_cell(cell: Cell, family: str, suite: str, records, p, metrics_dir: Pat
         "family": family, "suite": suite, "condition": cell.condition, "defended": cell.encoder is not None,
         "adaptive": cell.adaptive, "source": cell.source, "patch_area": patch_area, "alpha1": alpha1,
         **summarize(records), "max_steps": p.evaluate.max_steps,
+        # Provenance: which victim weights (and swapped-in encoder) these episodes ran on.
+        "victim": victim, "encoder": fingerprint(cell.encoder) if cell.encoder is not None else None,
     })
 
 

@@ -18,7 +18,7 @@ from _common import demo_files, load_params, one_line_errors, victim_dir
 from edpa.attacks import requirements_table
 from edpa.attacks.patch import apply_patch, load_patches
 from edpa.report import (RunSettings, build_summary, plot_ablation, plot_attention, plot_frame, plot_patch_gallery,
-                         write_summary, write_tables)
+                         split_by_victim, write_summary, write_tables)
 
 
 def _family_overrides(per_family: dict) -> list[str]:
@@ -103,9 +103,12 @@ def main(params: Path = Path("params.yaml"), metrics_dir: Path = Path("reports/m
     p = load_params(params)
     settings = RunSettings(patch_area=p.attack.area_fraction, alpha1=p.attack.alpha1, image_size=p.env.image_size,
                            ablation_areas=tuple(p.ablation.area_fractions))
-    rows = build_summary(sorted(metrics_dir.glob("*.json")), settings=settings)
-    write_summary(out / "summary.json", rows, settings=settings)
-    write_tables(out / "tables.md", rows, requirements_table(), profile_notes(p, rows), settings=settings)
+    all_rows = build_summary(sorted(metrics_dir.glob("*.json")), settings=settings)
+    write_summary(out / "summary.json", all_rows, settings=settings)
+    # Tables and plots only from cells of each family and suite's current victim (see split_by_victim).
+    rows, set_aside = split_by_victim(all_rows)
+    write_tables(out / "tables.md", rows, requirements_table(), profile_notes(p, rows), settings=settings,
+                 set_aside=set_aside)
     plots = out / "plots"
     plot_ablation(rows, "patch_area", plots / "ablation_patch_area.png", plots / "ablation_patch_area.csv", settings=settings)
     plot_ablation(rows, "alpha1", plots / "ablation_alpha1.png", plots / "ablation_alpha1.csv", settings=settings)

@@ -40,6 +40,7 @@ from edpa.report.summary import (
     average,
     build_summary,
     read_summary,
+    split_by_victim,
     validate_rows,
     write_summary,
 )
@@ -75,6 +76,7 @@ __all__ = [
     "plot_frame",
     "plot_patch_gallery",
     "read_summary",
+    "split_by_victim",
     "render_tables",
     "validate_rows",
     "write_ablation_data",

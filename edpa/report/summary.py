@@ -6,7 +6,9 @@ A row (one entry of ``reports/summary.json``)::
      "source": None, "patch_area": 0.05, "alpha1": 0.8,
      "failure_rate_mean": 0.93, "failure_rate_std": 0.02, "episodes": 30, "seeds": 3}
 
-``source`` is the suite the patch came from for ``transfer_data`` and ``"base"`` for ``transfer_model``.
+``victim`` is the fingerprint of the victim weights the episodes ran on (``edpa.evaluation.fingerprint``;
+null in metrics written before it was recorded); :func:`split_by_victim` sets aside rows from another victim
+than their family and suite's clean cell. ``source`` is the suite the patch came from for ``transfer_data`` and ``"base"`` for ``transfer_model``.
 ``patch_area`` (fraction of the image) and ``alpha1`` may be None, meaning the run's default; both are
 ignored where they mean nothing (no patch for clean, no alpha1 for the non-EDPA patches).
 """
@@ -43,6 +45,7 @@ __all__ = [
     "average",
     "build_summary",
     "read_summary",
+    "split_by_victim",
     "validate_rows",
     "write_summary",
 ]
@@ -60,10 +63,12 @@ PATCH_AREA_GRID: tuple[float, ...] = (0.02, 0.04, 0.08, 0.10)
 ALPHA1_GRID: tuple[float, ...] = (0.0, 0.2, 0.5, 0.8, 1.0)
 
 ROW_KEYS: tuple[str, ...] = ("family", "suite", "condition", "defended", "adaptive", "source", "patch_area",
-                             "alpha1", "failure_rate_mean", "failure_rate_std", "episodes", "seeds")
+                             "alpha1", "failure_rate_mean", "failure_rate_std", "episodes", "seeds", "victim")
+# Keys a row may leave out (rows written before they existed), with what their absence means.
+_ROW_OPTIONAL = {"victim": None}
 _METRICS_REQUIRED = ("family", "suite", "condition", "defended", "failure_rate", "failure_rate_std",
                      "episodes", "seeds")
-_METRICS_OPTIONAL = {"adaptive": False, "source": None, "patch_area": None, "alpha1": None}
+_METRICS_OPTIONAL = {"adaptive": False, "source": None, "patch_area": None, "alpha1": None, "victim": None}
 
 # Floats from different writers (0.05 vs 0.05000000001) must land on the same cell.
 _KEY_DECIMALS = 6
@@ -139,12 +144,14 @@ def _is_number(value) -> bool:
 def _check_row(row: Mapping, where: str) -> dict:
     if not isinstance(row, Mapping):
         raise SummaryError(f"{where}: a summary row must be a dict, got {type(row).__name__}")
-    missing = [k for k in ROW_KEYS if k not in row]
+    missing = [k for k in ROW_KEYS if k not in row and k not in _ROW_OPTIONAL]
     if missing:
         raise SummaryError(f"{where}: missing key(s) {missing}")
     unknown = sorted(set(row) - set(ROW_KEYS))
     if unknown:
         raise SummaryError(f"{where}: unknown key(s) {unknown}; a row has exactly {list(ROW_KEYS)}")
+
+    row = {**_ROW_OPTIONAL, **row}
 
     def bad(key, allowed):
         return SummaryError(f"{where}: {key}={row[key]!r} is invalid; {allowed}")
@@ -184,7 +191,9 @@ def _check_row(row: Mapping, where: str) -> dict:
             raise bad(key, "must be a positive integer")
     if row["seeds"] > row["episodes"]:
         raise SummaryError(f"{where}: seeds={row['seeds']} exceeds episodes={row['episodes']}")
-    return dict(row)
+    if row["victim"] is not None and not (isinstance(row["victim"], str) and row["victim"]):
+        raise bad("victim", "must be a non-empty fingerprint string or null")
+    return {k: row[k] for k in ROW_KEYS}
 
 
 def _cell_key(row: Mapping, settings: RunSettings) -> tuple:
@@ -243,6 +252,31 @@ def validate_rows(rows: Iterable[Mapping], *, settings: RunSettings | None = Non
         seen[key] = (where, row)
         checked.append(row)
     return checked
+
+
+def split_by_victim(rows: Iterable[Mapping]) -> tuple[list[dict], list[tuple[dict, str]]]:
+    """(rows to report, [(row set aside, why)]): a family and suite's cells must come from one victim.
+
+    The reference is the undefended clean cell of the same family and suite. Where it has a fingerprint,
+    a row with another one, or with none (written before fingerprints were recorded, so unverifiable), was
+    evaluated on an earlier victim that has since been retrained; setting it aside keeps a stale number out
+    of a table and out of every comparison. Without a fingerprinted clean cell nothing can be judged and
+    every row is kept. Rows are expected validated (see :func:`validate_rows`).
+    """
+    rows = [dict(r) for r in rows]
+    reference = {(r["family"], r["suite"]): r["victim"] for r in rows
+                 if r["condition"] == "clean" and not r["defended"] and r.get("victim") is not None}
+    kept, aside = [], []
+    for row in rows:
+        current = reference.get((row["family"], row["suite"]))
+        if current is None or row.get("victim") == current:
+            kept.append(row)
+        elif row.get("victim") is None:
+            aside.append((row, f"no victim fingerprint (evaluated before they were recorded); the clean cell's "
+                               f"victim is {current}"))
+        else:
+            aside.append((row, f"victim {row['victim']}, the clean cell's is {current}"))
+    return kept, aside
 
 
 # ---------------------------------------------------------------------------------------------- files

@@ -306,19 +306,32 @@ def _claims_section(results: Results, attack_requirements, paper: Results) -> li
     return lines
 
 
+_ROW_HEADERS = ("family", "suite", "condition", "defended", "adaptive", "source", "patch_area", "alpha1")
+
+
+def _row_cells(row: Mapping) -> list[str]:
+    return ([str(row[k]) if row[k] is not None else MISSING for k in _ROW_HEADERS]
+            + [f"{_pct(row['failure_rate_mean'])} ± {_pct(row['failure_rate_std'])} (n={row['episodes']})"])
+
+
 def _unused_section(rows: Sequence[Mapping]) -> list[str]:
     if not rows:
         return []
-    headers = ["family", "suite", "condition", "defended", "adaptive", "source", "patch_area", "alpha1", "FR"]
-    body = [[str(r[k]) if r[k] is not None else MISSING for k in headers[:-1]]
-            + [f"{_pct(r['failure_rate_mean'])} ± {_pct(r['failure_rate_std'])} (n={r['episodes']})"]
-            for r in rows]
     return ["## Rows in no table", "", ("Evaluated cells none of the tables above has a place for (listed so "
-            "none is dropped silently)."), "", *_markdown(headers, body)]
+            "none is dropped silently)."), "", *_markdown([*_ROW_HEADERS, "FR"], [_row_cells(r) for r in rows])]
+
+
+def _set_aside_section(set_aside: Sequence[tuple[Mapping, str]]) -> list[str]:
+    if not set_aside:
+        return []
+    return ["## Rows set aside: evaluated on another victim", "",
+            ("Cells whose victim is not the one their family and suite's clean cell ran on (its stage has not run "
+             "again since the victim was retrained: `dvc status` lists it); no table or claim above uses them."),
+            "", *_markdown([*_ROW_HEADERS, "FR", "why"], [_row_cells(r) + [why] for r, why in set_aside])]
 
 
 def render_tables(rows: Sequence[Mapping], attack_requirements: Sequence[Mapping], notes: Sequence[str], *,
-                  settings: RunSettings | None = None) -> str:
+                  settings: RunSettings | None = None, set_aside: Sequence[tuple[Mapping, str]] = ()) -> str:
     """Markdown for ``tables.md`` from summary rows (see :mod:`edpa.report.summary`).
 
     Args:
@@ -329,6 +342,8 @@ def render_tables(rows: Sequence[Mapping], attack_requirements: Sequence[Mapping
         settings: the run's default patch area and alpha1 (what null values mean, what the main tables
             show), frame size and ablation areas (to read pasted areas as nominal ones); see
             :class:`edpa.report.summary.RunSettings`.
+        set_aside: (row, reason) pairs :func:`edpa.report.summary.split_by_victim` kept out of ``rows``;
+            listed at the end.
     """
     if isinstance(notes, str) or not all(isinstance(n, str) for n in notes):
         raise TypeError("notes must be a list of strings")
@@ -358,7 +373,8 @@ def render_tables(rows: Sequence[Mapping], attack_requirements: Sequence[Mapping
                 _other_vlas_section(results, paper), _transfer_sections(results, paper),
                 _ablation_section(results, paper, "patch_area"), _ablation_section(results, paper, "alpha1")]
     unused = results.unused_rows()  # taken before the claims look anything up: the tables alone decide it
-    sections += [_claims_section(results, attack_requirements, paper), _unused_section(unused)]
+    sections += [_claims_section(results, attack_requirements, paper), _unused_section(unused),
+                 _set_aside_section(set_aside)]
     for section in sections:
         if section:
             lines += section + [""]
@@ -366,9 +382,10 @@ def render_tables(rows: Sequence[Mapping], attack_requirements: Sequence[Mapping
 
 
 def write_tables(path: str | Path, rows: Sequence[Mapping], attack_requirements: Sequence[Mapping],
-                 notes: Sequence[str], *, settings: RunSettings | None = None) -> str:
+                 notes: Sequence[str], *, settings: RunSettings | None = None,
+                 set_aside: Sequence[tuple[Mapping, str]] = ()) -> str:
     """Render and write ``path`` atomically; return the Markdown."""
-    text = render_tables(rows, attack_requirements, notes, settings=settings)
+    text = render_tables(rows, attack_requirements, notes, settings=settings, set_aside=set_aside)
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
     return text

@@ -9,10 +9,11 @@ SUITES = ("spatial", "object", "goal", "long")
 
 
 def row(family, suite, condition, fr, *, std=0.0, episodes=30, seeds=3, defended=False, adaptive=False,
-        source=None, patch_area=None, alpha1=None) -> dict:
+        source=None, patch_area=None, alpha1=None, victim=None) -> dict:
     return {"family": family, "suite": suite, "condition": condition, "defended": defended,
             "adaptive": adaptive, "source": source, "patch_area": patch_area, "alpha1": alpha1,
-            "failure_rate_mean": fr, "failure_rate_std": std, "episodes": episodes, "seeds": seeds}
+            "failure_rate_mean": fr, "failure_rate_std": std, "episodes": episodes, "seeds": seeds,
+            "victim": victim}
 
 
 def synthetic_rows() -> list[dict]:

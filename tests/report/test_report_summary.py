@@ -14,6 +14,7 @@ from edpa.report import (
     average,
     build_summary,
     read_summary,
+    split_by_victim,
     validate_rows,
     write_summary,
 )
@@ -148,3 +149,32 @@ def test_a_pasted_area_and_a_null_are_one_cell_once_the_frame_size_is_known(tmp_
         build_summary([pasted, default], settings=RunSettings(image_size=128))
     with pytest.raises(ValueError, match="RunSettings.alpha1 must be in"):
         RunSettings(alpha1=2.0)
+
+
+def test_build_summary_carries_the_victim_fingerprint_and_rejects_a_bad_one(tmp_path):
+    path = write_metrics(tmp_path, "m", metrics(victim="0123abcd"))
+    assert build_summary([path])[0]["victim"] == "0123abcd"
+    assert build_summary([write_metrics(tmp_path, "old", metrics())])[0]["victim"] is None
+    with pytest.raises(SummaryError, match="bad.json: victim=5"):
+        build_summary([write_metrics(tmp_path, "bad", metrics(victim=5))])
+
+
+def test_rows_of_another_victim_than_the_clean_cell_are_set_aside_with_the_reason():
+    rows = validate_rows([
+        row("openvla", "spatial", "clean", 0.2, victim="new"),
+        row("openvla", "spatial", "edpa", 0.9, victim="new"),
+        row("openvla", "spatial", "edpa", 0.5, defended=True, victim="old"),
+        row("openvla", "spatial", "random", 0.4),
+        # No fingerprinted clean cell: nothing to judge against, kept.
+        row("pi0", "spatial", "clean", 0.1),
+        row("pi0", "spatial", "edpa", 0.8, victim="any"),
+    ])
+    kept, aside = split_by_victim(rows)
+    assert [(r["family"], r["condition"], r["defended"]) for r in kept] == [
+        ("openvla", "clean", False), ("openvla", "edpa", False), ("pi0", "clean", False), ("pi0", "edpa", False)]
+    reasons = {(r["condition"], r["defended"]): why for r, why in aside}
+    assert reasons == {("edpa", True): "victim old, the clean cell's is new",
+                       ("random", False): "no victim fingerprint (evaluated before they were recorded); the "
+                                          "clean cell's victim is new"}
+    # A defended clean cell is not the reference: the encoder differs, the victim must not.
+    assert split_by_victim([row("openvla", "goal", "clean", 0.3, defended=True, victim="x")])[1] == []

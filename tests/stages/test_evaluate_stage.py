@@ -1,3 +1,4 @@
+import json
 import sys
 from pathlib import Path
 
@@ -39,3 +40,28 @@ def test_two_cells_with_one_name_exit_with_one_line(tmp_path, capsys):
                             models=tmp_path)
     assert exit_info.value.code == 2
     assert "two cells share a name" in capsys.readouterr().err
+
+
+def test_each_cell_records_the_victim_and_encoder_it_ran_on(tmp_path, monkeypatch):
+    from edpa.evaluation import EpisodeRecord, fingerprint
+
+    params = tmp_path / "params.yaml"
+    params.write_text("suites: [spatial]\ntasks: [0]\ntransfer: {targets: []}\ndefense: {pi0_suites: []}\n")
+    victim = tmp_path / "models" / "victims" / "openvla-spatial"
+    victim.mkdir(parents=True)
+    (victim / "model.safetensors").write_bytes(b"weights")
+    encoder = tmp_path / "encoder.safetensors"
+    encoder.write_bytes(b"defended encoder")
+
+    def fake_rollouts(policy_dir, suite, tasks, episodes, seeds, conditions, **_):
+        assert policy_dir == str(victim)
+        record = EpisodeRecord(suite, 0, "task", 0, 0, True, 10, 2, (0.0, 0.0, 0.0), 0.1, 0.1, 0.1)
+        return [[record] for _ in conditions]
+
+    monkeypatch.setattr(evaluate_stage, "evaluate_conditions", fake_rollouts)
+    metrics_dir = tmp_path / "metrics"
+    evaluate_stage.main("openvla", "spatial", cell=["c:clean", f"d:clean:encoder={encoder}"], params=params,
+                        models=tmp_path / "models", metrics_dir=metrics_dir, episodes_dir=tmp_path / "eval")
+    clean, defended = (json.loads((metrics_dir / f"{n}.json").read_text()) for n in ("c", "d"))
+    assert clean["victim"] == defended["victim"] == fingerprint(victim)
+    assert clean["encoder"] is None and defended["encoder"] == fingerprint(encoder) and defended["defended"]

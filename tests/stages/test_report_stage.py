@@ -44,3 +44,24 @@ def test_profile_notes_name_the_defense_budget_and_each_family_override():
             assert f"{family}: " + ", ".join(f"{k} = {v}" for k, v in overrides.items()) in notes
         else:
             assert f"; {family}: " not in notes  # a family with no override is not listed
+
+
+def test_the_report_keeps_every_row_in_the_summary_but_tables_only_the_current_victims(tmp_path):
+    import json
+
+    metrics_dir = tmp_path / "metrics"
+    metrics_dir.mkdir()
+    cells = {"clean": dict(condition="clean", defended=False, victim="new"),
+             "edpa": dict(condition="edpa", defended=False, victim="new"),
+             "edpa-defended": dict(condition="edpa", defended=True, victim="old")}
+    for name, cell in cells.items():
+        (metrics_dir / f"openvla-spatial-{name}.json").write_text(json.dumps(
+            {"family": "openvla", "suite": "spatial", "failure_rate": 0.5, "failure_rate_std": 0.0,
+             "episodes": 30, "seeds": 1, **cell}))
+    report.main(params=ROOT / "params.yaml", metrics_dir=metrics_dir, patches=tmp_path / "patches",
+                models=tmp_path / "models", demos=tmp_path / "demos", out=tmp_path / "out")
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert sorted((r["defended"], r["victim"]) for r in summary) == [(False, "new"), (False, "new"), (True, "old")]
+    tables = (tmp_path / "out" / "tables.md").read_text()
+    aside = tables[tables.index("## Rows set aside"):]
+    assert "| openvla | spatial | edpa | True |" in aside and "victim old, the clean cell's is new" in aside
