@@ -8,7 +8,8 @@ A row (one entry of ``reports/summary.json``)::
 
 ``victim`` is the fingerprint of the victim weights the episodes ran on (``edpa.evaluation.fingerprint``;
 null in metrics written before it was recorded); :func:`split_by_victim` sets aside rows from another victim
-than their family and suite's clean cell. ``source`` is the suite the patch came from for ``transfer_data`` and ``"base"`` for ``transfer_model``.
+than their family and suite's clean cell. ``source`` is the suite the patch came from for ``transfer_data``
+and ``"base"`` for ``transfer_model``.
 ``patch_area`` (fraction of the image) and ``alpha1`` may be None, meaning the run's default; both are
 ignored where they mean nothing (no patch for clean, no alpha1 for the non-EDPA patches).
 """
@@ -68,7 +69,7 @@ ROW_KEYS: tuple[str, ...] = ("family", "suite", "condition", "defended", "adapti
 _ROW_OPTIONAL = {"victim": None}
 _METRICS_REQUIRED = ("family", "suite", "condition", "defended", "failure_rate", "failure_rate_std",
                      "episodes", "seeds")
-_METRICS_OPTIONAL = {"adaptive": False, "source": None, "patch_area": None, "alpha1": None, "victim": None}
+_METRICS_OPTIONAL = {"adaptive": False, "source": None, "patch_area": None, "alpha1": None, **_ROW_OPTIONAL}
 
 # Floats from different writers (0.05 vs 0.05000000001) must land on the same cell.
 _KEY_DECIMALS = 6
@@ -265,13 +266,13 @@ def split_by_victim(rows: Iterable[Mapping]) -> tuple[list[dict], list[tuple[dic
     """
     rows = [dict(r) for r in rows]
     reference = {(r["family"], r["suite"]): r["victim"] for r in rows
-                 if r["condition"] == "clean" and not r["defended"] and r.get("victim") is not None}
+                 if r["condition"] == "clean" and not r["defended"] and r["victim"] is not None}
     kept, aside = [], []
     for row in rows:
         current = reference.get((row["family"], row["suite"]))
-        if current is None or row.get("victim") == current:
+        if current is None or row["victim"] == current:
             kept.append(row)
-        elif row.get("victim") is None:
+        elif row["victim"] is None:
             aside.append((row, f"no victim fingerprint (evaluated before they were recorded); the clean cell's "
                                f"victim is {current}"))
         else:

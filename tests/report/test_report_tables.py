@@ -251,8 +251,9 @@ def test_the_patch_area_table_has_the_same_size_random_control_beside_each_famil
 
 def test_rows_set_aside_for_another_victim_are_listed_with_the_reason(requirements):
     stale = row("openvla", "spatial", "edpa", 0.5, defended=True, victim="old")
-    markdown = render_tables(synthetic_rows(), requirements, [], set_aside=[(stale, "victim old, the clean cell's is new")])
+    markdown = render_tables(synthetic_rows(), requirements, [],
+                             set_aside=[(stale, "victim old, the clean cell's is new")])
     section = markdown[markdown.index("## Rows set aside: evaluated on another victim"):]
-    assert ("| openvla | spatial | edpa | True | False | — | — | — | 50.0 ± 0.0 (n=30) | victim old, the clean cell's "
-            "is new |") in section
+    assert ("| openvla | spatial | edpa | True | False | — | — | — | 50.0 ± 0.0 (n=30) | victim old, the clean "
+            "cell's is new |") in section
     assert "## Rows set aside" not in render_tables(synthetic_rows(), requirements, [])
