@@ -12,6 +12,10 @@ reports/metrics/attack/<name>.json. `--base-name` also attacks the family's base
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path

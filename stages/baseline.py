@@ -10,6 +10,10 @@ control). Outputs patches/<name>.safetensors (+ PNGs) and, for uada/upa, loss cu
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import time
 from dataclasses import replace
 from pathlib import Path

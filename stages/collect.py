@@ -7,6 +7,10 @@ Writes data/demos/<suite>/<task_name>_demo.hdf5 (LIBERO's layout) and reports/me
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import dataclasses
 import math
 import time

@@ -11,6 +11,10 @@ process: EDPA regenerated against the defended encoder (patches/<name>.safetenso
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import time
 from pathlib import Path
 

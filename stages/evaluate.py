@@ -11,6 +11,10 @@ and each cell's episodes are the ones it would get on its own.
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import time
 from dataclasses import dataclass
 from pathlib import Path

@@ -9,6 +9,10 @@ and every failure with its init index and reason (default reports/metrics/expert
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import statistics
 from pathlib import Path
 

@@ -8,6 +8,10 @@ first suite for its attention maps. Nothing here is a number of its own: every c
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 from pathlib import Path
 
 import numpy as np

@@ -10,6 +10,10 @@ train.finetune_openvla (the openvla family's per-suite one), train.finetune_all 
 
 from __future__ import annotations
 
+import _stage_server
+
+_stage_server.hand_over(__name__)  # first: a running stage server runs this stage, its imports preloaded
+
 import time
 from pathlib import Path
 

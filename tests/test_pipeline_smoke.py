@@ -4,10 +4,15 @@ Copies the repository into a temporary directory, `git init`s and commits it, ru
 every table of reports/tables.md is filled for the profile's suites, reruns a few stages to check that the same
 params give byte-identical metrics files, then runs `dvc exp run -S attack.alpha1=0.5` and checks that
 `dvc metrics diff` lists changed metrics and that no demo or training stage ran again.
+
+`dvc repro` and `dvc exp run` hand their stages to a stage server (stages/_stage_server.py: its children have
+torch and transformers imported already); the forced rerun runs its stages as plain processes, so its
+byte-identical metrics also check that a served stage computes what a plain one does.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -30,10 +35,16 @@ ALPHA1_FREE = (*UPSTREAM, "evaluate", "evaluate_pi0", "random_patch", "random_pa
                "evaluate_random_area_pi0")
 
 
-def run(args: list[str], cwd: Path, timeout: int, stdout_only: bool = False) -> str:
+def stage_env(cwd: Path, server: str | None = None) -> dict[str, str]:
     # The copy's own `edpa`, not the editable install's: an edit to the working tree during the run
     # (measured: a forced rerun of collect@spatial then wrote different demos) must not reach the stages.
     env = {**os.environ, "PATH": f"{VENV_BIN}{os.pathsep}{os.environ.get('PATH', '')}", "PYTHONPATH": str(cwd)}
+    env.pop("EDPA_STAGE_SERVER", None)
+    return {**env, "EDPA_STAGE_SERVER": server} if server else env
+
+
+def run(args: list[str], cwd: Path, timeout: int, stdout_only: bool = False, server: str | None = None) -> str:
+    env = stage_env(cwd, server)
     proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, f"{' '.join(args)} failed ({proc.returncode}):\n{output[-6000:]}"
@@ -102,6 +113,21 @@ def unfilled_cells(tables, params: dict) -> list[str]:
     return problems
 
 
+@contextlib.contextmanager
+def stage_server(work: Path):
+    """A stage server for the copy (started from the copy, with the stages' environment); yields its socket."""
+    address = str(work.parent / "stages.sock")
+    server = subprocess.Popen([sys.executable, "stages/_stage_server.py", address], cwd=work,
+                              env=stage_env(work), stdout=subprocess.PIPE, text=True)
+    try:
+        ready = server.stdout.readline()
+        assert "ready" in ready, f"stage server did not start: {ready!r}"
+        yield address
+    finally:
+        server.terminate()
+        server.wait(timeout=60)
+
+
 def metrics_snapshot(root: Path) -> dict[str, bytes]:
     return {str(p.relative_to(root)): p.read_bytes() for p in sorted((root / "reports/metrics").rglob("*.json"))}
 
@@ -110,6 +136,11 @@ def metrics_snapshot(root: Path) -> dict[str, bytes]:
 @pytest.mark.pipeline
 @pytest.mark.timeout(6000)
 def test_smoke_pipeline_end_to_end(tmp_path):
+    with contextlib.ExitStack() as stack:
+        smoke_pipeline(tmp_path, stack)
+
+
+def smoke_pipeline(tmp_path: Path, stack: contextlib.ExitStack) -> None:
     work = tmp_path / "repo"
     work.mkdir()
     copy_repository(work)
@@ -123,7 +154,9 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     run([*git, "add", "-A"], work, 60)
     run([*git, "commit", "-qm", "smoke profile"], work, 60)
 
-    output = run(["dvc", "repro"], work, 3600)
+    server = stack.enter_context(stage_server(work))
+    output = run(["dvc", "repro"], work, 3600, server=server)
+    assert "running the stage in this process" not in output, "a stage did not run on the stage server"
     params = yaml.safe_load((work / "params.yaml").read_text())
     stages = ran_stages(output)
     assert "report" in stages and any(s.startswith("collect@") for s in stages)
@@ -139,7 +172,8 @@ def test_smoke_pipeline_end_to_end(tmp_path):
     summary = json.loads((work / "reports/summary.json").read_text())
     assert summary and all(0.0 <= r["failure_rate_mean"] <= 1.0 for r in summary)
 
-    # Same params, same metrics: rerun one chain of stages from scratch and compare byte for byte.
+    # Same params, same metrics: rerun one chain of stages from scratch, as plain processes (not on the stage
+    # server), and compare byte for byte.
     first = metrics_snapshot(work)
     chain = ["collect@spatial", "train_base@openvla", "finetune_openvla@spatial", "attack@openvla-spatial",
              "evaluate_edpa@openvla-spatial"]
@@ -152,7 +186,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
 
     run([*git, "add", "-A"], work, 60)
     run([*git, "commit", "-qm", "smoke results"], work, 60)
-    experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 2700)
+    experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 2700, server=server)
     rerun_stages = ran_stages(experiment)
     assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
     assert not [s for s in rerun_stages if s.split("@")[0] in ALPHA1_FREE], \

@@ -1,0 +1,285 @@
+"""A stage server: runs stage scripts in processes forked from one that has already imported torch & co.
+
+    python stages/_stage_server.py /tmp/edpa-stages.sock &        # serves until SIGTERM / SIGINT
+    EDPA_STAGE_SERVER=/tmp/edpa-stages.sock dvc repro
+
+Why: every DVC stage is a new Python process, and importing torch and transformers costs ~5 s of it
+(measured, `python -X importtime stages/evaluate.py --help`): most of a small stage's wall time, and ~7 of the
+smoke pipeline's ~16 minutes (80 stages). A stage script's first statement, `_stage_server.hand_over(__name__)`,
+sends its argv, working directory, environment and stdin/stdout/stderr to the server when
+`EDPA_STAGE_SERVER` names one; the server forks, the child becomes the stage process (same cwd, environment,
+`sys.path`, file descriptors) and runs the script as `__main__`; the exit status comes back and the client
+exits with it. Signals the client gets (DVC's Ctrl-C) go to the child's process group; a client that dies
+takes its child with it.
+
+Only third-party packages are preloaded, never `edpa`: the child imports the project's code from its own
+`sys.path`, so an edit to `edpa/` (or a `dvc exp run --temp` copy) is always what runs. A request whose
+interpreter or import-time environment (thread counts, torch / Hugging Face settings, PYTHON* variables)
+differs from the server's is refused and the stage runs in its own process, as it does when no server
+answers. Opt-in: without `EDPA_STAGE_SERVER` nothing changes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import struct
+import sys
+
+SERVER_ENV = "EDPA_STAGE_SERVER"
+CHILD_ENV = "EDPA_STAGE_SERVER_CHILD"
+# Heavy third-party imports of the stages (not edpa's own code, see the module docstring).
+PRELOAD = ("numpy", "yaml", "typer", "tqdm", "h5py", "safetensors.torch", "torch", "tokenizers",
+           "transformers.modeling_utils", "transformers.models.llama.modeling_llama",
+           "transformers.models.gemma.modeling_gemma", "transformers.models.dinov2.modeling_dinov2",
+           "transformers.models.siglip.modeling_siglip", "transformers.tokenization_utils_fast")
+# Environment variables that the preloaded packages (or the interpreter) read when they are imported.
+IMPORT_TIME_ENV_PREFIXES = ("OMP_", "MKL_", "KMP_", "OPENBLAS_", "TORCH", "PYTORCH_", "HF_", "TRANSFORMERS_",
+                            "TOKENIZERS_", "CUDA_", "PYTHON")
+IMPORT_TIME_ENV_EXEMPT = ("PYTHONPATH",)  # the child gets the client's sys.path; edpa is not preloaded
+_HEADER = struct.Struct("!I")
+
+
+def import_time_env(environ) -> dict[str, str]:
+    return {k: v for k, v in environ.items()
+            if k.startswith(IMPORT_TIME_ENV_PREFIXES) and k not in IMPORT_TIME_ENV_EXEMPT}
+
+
+def hand_over(module_name: str) -> None:
+    """Called first by every stage script with its `__name__`: when a stage server answers at
+    `$EDPA_STAGE_SERVER`, it runs this stage and this process exits with the stage's status. Returns (and the
+    stage runs here) when no server is set or reachable, when the server refuses, inside the server's child,
+    and when the script is imported (tests) or re-imported by a multiprocessing worker."""
+    address = os.environ.get(SERVER_ENV)
+    if module_name != "__main__" or not address or os.environ.get(CHILD_ENV):
+        return
+    connection = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        connection.connect(address)
+    except OSError as error:
+        print(f"stage server {address} not reachable ({error.strerror}): running the stage in this process",
+              file=sys.stderr)
+        return
+    request = json.dumps({"argv": sys.argv, "cwd": os.getcwd(), "env": dict(os.environ), "path": sys.path,
+                          "executable": sys.executable}).encode()
+    # A closed stdin (or stdout) is sent as /dev/null: the child gets three descriptors whatever the client had.
+    fds = [fd if _is_open(fd) else os.open(os.devnull, os.O_RDWR) for fd in (0, 1, 2)]
+    socket.send_fds(connection, [_HEADER.pack(len(request)) + request], fds)
+    replies = connection.makefile("r")
+    first = json.loads(replies.readline() or '{"refused": "the server closed the connection"}')
+    if "refused" in first:
+        print(f"stage server {address} refused ({first['refused']}): running the stage in this process",
+              file=sys.stderr)
+        return
+    import signal
+
+    child = first["pid"]
+
+    def forward(signum, _frame):
+        try:
+            os.killpg(child, signum)
+        except ProcessLookupError:
+            pass
+
+    for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(signum, forward)
+    last = replies.readline()
+    if not last:
+        print(f"stage server {address} went away while running the stage", file=sys.stderr)
+        os._exit(1)
+    code = json.loads(last)["returncode"]
+    # A child killed by signal N exits like a shell reports it: 128 + N.
+    os._exit(code if code >= 0 else 128 - code)
+
+
+def _is_open(fd: int) -> bool:
+    try:
+        os.fstat(fd)
+    except OSError:
+        return False
+    return True
+
+
+class StageServer:
+    """Accepts stage runs on a Unix socket and forks one child per run (single-threaded: forking a
+    multi-threaded process is unsafe)."""
+
+    def __init__(self, address: str, environment: dict[str, str]):
+        self.address = address
+        self.environment = environment  # import_time_env() before preloading (torch sets some variables itself)
+        self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        if os.path.exists(address):
+            os.unlink(address)
+        self.listener.bind(address)
+        self.listener.listen(16)
+        self.running: dict[int, socket.socket] = {}  # child pid -> its client's connection
+
+    def refusal(self, request: dict) -> str | None:
+        if request["executable"] != sys.executable:
+            return f"client interpreter {request['executable']} is not the server's {sys.executable}"
+        theirs = import_time_env(request["env"])
+        differing = sorted(k for k in theirs.keys() | self.environment.keys()
+                           if theirs.get(k) != self.environment.get(k))
+        if differing:
+            return f"import-time environment differs from the server's: {', '.join(differing)}"
+        return None
+
+    def serve_forever(self) -> None:
+        import selectors
+
+        selector = selectors.DefaultSelector()
+        selector.register(self.listener, selectors.EVENT_READ)
+        while True:
+            for key, _ in selector.select(timeout=0.1):
+                if key.fileobj is self.listener:
+                    connection, _ = self.listener.accept()
+                    pid = self.start(connection)
+                    if pid is not None:
+                        self.running[pid] = connection
+                        selector.register(connection, selectors.EVENT_READ, pid)
+                else:  # a client's connection readable while its child runs: the client is gone
+                    try:
+                        os.killpg(key.data, 15)
+                    except ProcessLookupError:
+                        pass
+                    selector.unregister(key.fileobj)
+            self.reap(selector)
+
+    def start(self, connection: socket.socket) -> int | None:
+        head, fds, _, _ = socket.recv_fds(connection, _HEADER.size, 3)
+        (length,) = _HEADER.unpack(head)
+        payload = bytearray()
+        while len(payload) < length:
+            chunk = connection.recv(length - len(payload))
+            if not chunk:
+                break
+            payload += chunk
+        request = json.loads(payload)
+        reason = self.refusal(request) if len(fds) == 3 else "no stdin / stdout / stderr received"
+        if reason:
+            connection.sendall((json.dumps({"refused": reason}) + "\n").encode())
+            connection.close()
+            for fd in fds:
+                os.close(fd)
+            return None
+        sys.stdout.flush()
+        sys.stderr.flush()
+        pid = os.fork()
+        if pid == 0:
+            self.listener.close()
+            connection.close()
+            for other in self.running.values():
+                other.close()
+            run_child(request, fds)  # never returns
+        for fd in fds:
+            os.close(fd)
+        connection.sendall((json.dumps({"pid": pid}) + "\n").encode())
+        return pid
+
+    def reap(self, selector) -> None:
+        while self.running:
+            pid, status = os.waitpid(-1, os.WNOHANG)
+            if pid == 0:
+                return
+            connection = self.running.pop(pid, None)
+            if connection is None:
+                continue
+            try:
+                selector.unregister(connection)
+            except KeyError:
+                pass
+            try:
+                connection.sendall((json.dumps({"returncode": os.waitstatus_to_exitcode(status)}) + "\n").encode())
+            except OSError:
+                pass
+            connection.close()
+
+    def close(self) -> None:
+        self.listener.close()
+        if os.path.exists(self.address):
+            os.unlink(self.address)
+
+
+def run_child(request: dict, fds: list[int]) -> None:
+    """In the forked child: become the client's stage process, run its script as `__main__`, exit like an
+    interpreter does (atexit handlers, flushed streams, the script's exit status)."""
+    import atexit
+    import random
+    import runpy
+    import signal
+    import traceback
+
+    code = 1
+    try:
+        os.setpgid(0, 0)  # its own group, so that a forwarded signal reaches the stage's worker processes too
+        for target, fd in enumerate(fds):
+            if fd != target:
+                os.dup2(fd, target)
+                os.close(fd)
+        # Buffered as a fresh interpreter would buffer these descriptors (line-wise on a terminal).
+        sys.stdout.reconfigure(line_buffering=os.isatty(1))
+        sys.stderr.reconfigure(line_buffering=True)
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, signal.SIG_DFL if signum == signal.SIGTERM else signal.default_int_handler)
+        os.chdir(request["cwd"])
+        os.environ.clear()
+        os.environ.update(request["env"])
+        os.environ[CHILD_ENV] = "1"
+        sys.argv = list(request["argv"])
+        sys.path[:] = request["path"]
+        random.seed()  # a fresh interpreter seeds `random` from the OS; so does each child
+        runpy.run_path(sys.argv[0], run_name="__main__")
+        code = 0
+    except SystemExit as exit_request:
+        if exit_request.code is None or isinstance(exit_request.code, int):
+            code = exit_request.code or 0
+        else:
+            print(exit_request.code, file=sys.stderr)
+            code = 1
+    except KeyboardInterrupt:
+        traceback.print_exc()
+        code = 130
+    except BaseException:  # noqa: BLE001  (the child must report any failure as its exit status)
+        traceback.print_exc()
+        code = 1
+    finally:
+        try:
+            atexit._run_exitfuncs()
+            sys.stdout.flush()
+            sys.stderr.flush()
+        finally:
+            os._exit(code)
+
+
+def main(address: str) -> None:
+    import importlib
+    import signal
+    import time
+
+    started = time.perf_counter()
+    environment = import_time_env(os.environ)
+    for name in PRELOAD:
+        importlib.import_module(name)
+    leaked = sorted(m for m in sys.modules if m == "edpa" or m.startswith("edpa."))
+    if leaked:  # a preloaded package imported the project's code: a stage could then run stale code
+        raise SystemExit(f"stage server: preloading imported {leaked}; refusing to serve")
+    server = StageServer(address, environment)
+
+    def stop(signum, _frame):
+        raise SystemExit(0)
+
+    signal.signal(signal.SIGTERM, stop)
+    print(f"stage server ready at {address} (preloaded in {time.perf_counter() - started:.1f} s)", flush=True)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.close()
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        raise SystemExit("usage: python stages/_stage_server.py SOCKET_PATH")
+    main(sys.argv[1])

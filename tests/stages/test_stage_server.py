@@ -1,0 +1,110 @@
+"""stages/_stage_server.py: a stage handed to the server runs as its own process would, or runs locally."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+STAGES = Path(__file__).resolve().parents[2] / "stages"
+
+SCRIPT = textwrap.dedent(f"""
+    import sys
+    sys.path.insert(0, {str(STAGES)!r})
+    import _stage_server
+    _stage_server.hand_over(__name__)
+    import os, time
+    print("cwd", os.getcwd())
+    print("argv", sys.argv[1:])
+    print("child", os.environ.get("EDPA_STAGE_SERVER_CHILD"), "var", os.environ.get("STAGE_TEST_VAR"))
+    print("torch preloaded", "torch" in sys.modules)
+    print("to stderr", file=sys.stderr)
+    mode = sys.argv[1]
+    if mode == "sleep":
+        print("sleeping", flush=True)
+        time.sleep(60)
+    if mode == "raise":
+        raise RuntimeError("boom")
+    sys.exit(int(mode))
+""")
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    address = str(tmp_path_factory.mktemp("server") / "stages.sock")
+    process = subprocess.Popen([sys.executable, str(STAGES / "_stage_server.py"), address],
+                               stdout=subprocess.PIPE, text=True)
+    line = process.stdout.readline()
+    assert "ready" in line, line
+    yield address
+    process.terminate()
+    process.wait(timeout=30)
+    assert not os.path.exists(address), "the server left its socket behind"
+
+
+def run_script(tmp_path, address, *args, env_extra=None, **kwargs):
+    script = tmp_path / "script.py"
+    script.write_text(SCRIPT)
+    env = {**os.environ, "EDPA_STAGE_SERVER": address, "STAGE_TEST_VAR": "x", **(env_extra or {})}
+    env.pop("EDPA_STAGE_SERVER_CHILD", None)
+    return subprocess.run([sys.executable, str(script), *args], cwd=tmp_path, env=env, capture_output=True,
+                          text=True, timeout=60, **kwargs)
+
+
+def test_served_stage_sees_its_own_cwd_argv_env_and_exit_status(server, tmp_path):
+    result = run_script(tmp_path, server, "3", "more")
+    assert result.returncode == 3, result.stderr
+    assert f"cwd {tmp_path}" in result.stdout
+    assert "argv ['3', 'more']" in result.stdout
+    assert "child 1 var x" in result.stdout  # ran in the server's child, with the client's environment
+    assert "torch preloaded True" in result.stdout
+    assert "to stderr" in result.stderr
+
+
+def test_served_stage_exception_gives_traceback_and_status_1(server, tmp_path):
+    result = run_script(tmp_path, server, "raise")
+    assert result.returncode == 1
+    assert "RuntimeError: boom" in result.stderr
+    assert "child 1" in result.stdout
+
+
+def test_different_import_time_environment_is_refused_and_runs_locally(server, tmp_path):
+    result = run_script(tmp_path, server, "0", env_extra={"OMP_NUM_THREADS": "7"})
+    assert result.returncode == 0
+    assert "refused" in result.stderr and "OMP_NUM_THREADS" in result.stderr
+    assert "child None" in result.stdout and "torch preloaded False" in result.stdout
+
+
+def test_unreachable_server_runs_locally(tmp_path):
+    result = run_script(tmp_path, str(tmp_path / "nothing.sock"), "0")
+    assert result.returncode == 0
+    assert "not reachable" in result.stderr and "child None" in result.stdout
+
+
+def test_imported_stage_module_is_not_handed_over(tmp_path, monkeypatch):
+    sys.path.insert(0, str(STAGES))
+    try:
+        import _stage_server
+
+        monkeypatch.setenv("EDPA_STAGE_SERVER", str(tmp_path / "would-fail.sock"))
+        _stage_server.hand_over("evaluate")  # an import by a test or a multiprocessing worker: a no-op
+    finally:
+        sys.path.remove(str(STAGES))
+
+
+def test_signal_to_client_reaches_the_served_stage(server, tmp_path):
+    script = tmp_path / "script.py"
+    script.write_text(SCRIPT)
+    env = {**os.environ, "EDPA_STAGE_SERVER": server}
+    env.pop("EDPA_STAGE_SERVER_CHILD", None)
+    client = subprocess.Popen([sys.executable, str(script), "sleep"], cwd=tmp_path, env=env,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 30
+    while "sleeping" not in client.stdout.readline():
+        assert time.monotonic() < deadline
+    client.send_signal(signal.SIGTERM)
+    assert client.wait(timeout=30) == 128 + signal.SIGTERM
