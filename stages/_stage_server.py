@@ -34,9 +34,14 @@ PRELOAD = ("numpy", "yaml", "typer", "tqdm", "h5py", "safetensors.torch", "torch
            "transformers.modeling_utils", "transformers.models.llama.modeling_llama",
            "transformers.models.gemma.modeling_gemma", "transformers.models.dinov2.modeling_dinov2",
            "transformers.models.siglip.modeling_siglip", "transformers.tokenization_utils_fast")
+# The simulator stack picks its GL backend when it is imported (robosuite reads MUJOCO_GL, PyOpenGL
+# PYOPENGL_PLATFORM), and edpa.envs only sets its defaults when imported, in the child: so it is preloaded
+# only when the server's environment names the backend, and a client must name the same one.
+PRELOAD_SIMULATOR = ("mujoco", "robosuite", "libero.libero.envs", "libero.libero.benchmark")
+SIMULATOR_ENV = ("MUJOCO_GL", "PYOPENGL_PLATFORM")
 # Environment variables that the preloaded packages (or the interpreter) read when they are imported.
 IMPORT_TIME_ENV_PREFIXES = ("OMP_", "MKL_", "KMP_", "OPENBLAS_", "TORCH", "PYTORCH_", "HF_", "TRANSFORMERS_",
-                            "TOKENIZERS_", "CUDA_", "PYTHON")
+                            "TOKENIZERS_", "CUDA_", "PYTHON", "MUJOCO_", "PYOPENGL_", "LIBERO_", "LP_")
 IMPORT_TIME_ENV_EXEMPT = ("PYTHONPATH",)  # the child gets the client's sys.path; edpa is not preloaded
 _HEADER = struct.Struct("!I")
 
@@ -259,7 +264,8 @@ def main(address: str) -> None:
 
     started = time.perf_counter()
     environment = import_time_env(os.environ)
-    for name in PRELOAD:
+    simulator = all(os.environ.get(name) for name in SIMULATOR_ENV)
+    for name in PRELOAD + (PRELOAD_SIMULATOR if simulator else ()):
         importlib.import_module(name)
     leaked = sorted(m for m in sys.modules if m == "edpa" or m.startswith("edpa."))
     if leaked:  # a preloaded package imported the project's code: a stage could then run stale code
@@ -270,7 +276,8 @@ def main(address: str) -> None:
         raise SystemExit(0)
 
     signal.signal(signal.SIGTERM, stop)
-    print(f"stage server ready at {address} (preloaded in {time.perf_counter() - started:.1f} s)", flush=True)
+    what = "torch, transformers" + (" and the simulator" if simulator else f" (not the simulator: {'/'.join(SIMULATOR_ENV)} unset)")
+    print(f"stage server ready at {address}: {what} preloaded in {time.perf_counter() - started:.1f} s", flush=True)
     try:
         server.serve_forever()
     except KeyboardInterrupt:

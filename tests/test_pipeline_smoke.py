@@ -40,6 +40,9 @@ def stage_env(cwd: Path, server: str | None = None) -> dict[str, str]:
     # (measured: a forced rerun of collect@spatial then wrote different demos) must not reach the stages.
     env = {**os.environ, "PATH": f"{VENV_BIN}{os.pathsep}{os.environ.get('PATH', '')}", "PYTHONPATH": str(cwd)}
     env.pop("EDPA_STAGE_SERVER", None)
+    # The GL backend named (edpa's default), so that the stage server preloads the simulator too.
+    env.setdefault("MUJOCO_GL", "egl")
+    env.setdefault("PYOPENGL_PLATFORM", env["MUJOCO_GL"])
     return {**env, "EDPA_STAGE_SERVER": server} if server else env
 
 

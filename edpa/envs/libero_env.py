@@ -10,7 +10,10 @@ measures speed and pixel change of each setting).
 from __future__ import annotations
 
 import atexit
+import collections
 import contextlib
+import copy
+import hashlib
 import io
 import os
 import time
@@ -105,6 +108,59 @@ def _asset_signature(model) -> tuple:
             raw.vis.global_.offheight)
 
 
+class CompiledModelCache:
+    """MuJoCo models compiled from XML, by the XML's hash. LIBERO's hard reset recompiles the whole scene
+    from XML (meshes included, ~1.5 s) on every episode, and a task compiles to the same XML whatever the
+    init state or seed (fixtures are placed after the compile): one compile per task and process serves.
+
+    A hit hands out a copy of the model as it was compiled (robosuite and the render settings edit the
+    model they get), so a simulator built from the cache starts from the bytes a compile gives: rollouts and
+    frames do not change (tests/envs/test_libero_env.py). `capacity` bounds the models kept per process (a
+    libero_10 scene holds ~90 MB of textures); 0 turns the cache off.
+    """
+
+    def __init__(self, capacity: int = 4):
+        self.capacity = capacity
+        self._models: collections.OrderedDict[bytes, object] = collections.OrderedDict()
+        self.hits = 0
+        self.misses = 0
+
+    def model(self, xml: str):
+        import mujoco
+
+        key = hashlib.sha256(xml.encode()).digest()
+        compiled = self._models.get(key)
+        if compiled is not None:
+            self._models.move_to_end(key)
+            self.hits += 1
+            return copy.deepcopy(compiled)
+        self.misses += 1
+        compiled = mujoco.MjModel.from_xml_string(xml)
+        if self.capacity > 0:
+            self._models[key] = copy.deepcopy(compiled)
+            while len(self._models) > self.capacity:
+                self._models.popitem(last=False)
+        return compiled
+
+    def clear(self) -> None:
+        self._models.clear()
+
+    @contextlib.contextmanager
+    def compiling(self):
+        """Within the block, robosuite's `MjSim.from_xml_string` compiles through this cache."""
+        from robosuite.utils.binding_utils import MjSim
+
+        original = MjSim.__dict__["from_xml_string"]
+        MjSim.from_xml_string = classmethod(lambda cls, xml: cls(self.model(xml)))
+        try:
+            yield
+        finally:
+            MjSim.from_xml_string = original
+
+
+_COMPILED_MODELS = CompiledModelCache()
+
+
 def to_policy_frame(frame: np.ndarray) -> np.ndarray:
     """LIBERO renders upside down (OpenGL convention); policies see it rotated 180 degrees, as OpenVLA."""
     return np.ascontiguousarray(frame[::-1, ::-1])
@@ -175,7 +231,8 @@ class LiberoEnv:
         self.cameras = tuple(cameras)
         self.image_size = image_size
         self.render_settings = render_settings
-        with contextlib.redirect_stdout(io.StringIO()):
+        # The constructor compiles the scene too, to the XML every reset of the task compiles to.
+        with contextlib.redirect_stdout(io.StringIO()), _COMPILED_MODELS.compiling():
             self.raw = ControlEnv(
                 bddl_file_name=str(self.task.bddl_path),
                 camera_names=[CAMERAS[c] for c in CAMERAS],
@@ -200,7 +257,7 @@ class LiberoEnv:
         self._context_assets: tuple | None = None  # `_asset_signature` of the model the context was carried to
         if self.cameras:
             self.raw.env.has_offscreen_renderer = True
-            self._keep_render_context_across_resets()
+        self._wrap_simulator_rebuilds()
         self.raw_obs: dict = {}
         self.steps = 0
         # Cumulative wall time, for the throughput benchmarks (where a rollout's time goes).
@@ -240,7 +297,7 @@ class LiberoEnv:
         del self.raw.env.object_property_initializers[self._property_initializers_after_construction:]
         self.raw.seed(int(seed if seed is not None else init_state_index))
         # LIBERO's reset rebuilds the simulator; the render context is carried over to it (see
-        # `_keep_render_context_across_resets`).
+        # `_wrap_simulator_rebuilds`).
         self._carried_context = self._render_context()
         self.raw_obs = self.raw.reset()
         if self._render_context() is not None:
@@ -293,11 +350,12 @@ class LiberoEnv:
         self.time_render_s += time.perf_counter() - start
         return frames
 
-    def _keep_render_context_across_resets(self) -> None:
-        """Carry the GL render context over to the simulator that every hard reset rebuilds.
+    def _wrap_simulator_rebuilds(self) -> None:
+        """Every hard reset rebuilds the simulator: compile its model through `_COMPILED_MODELS`, and carry
+        the GL render context over to it.
 
-        Building a context uploads every mesh and texture of the scene (~300k faces) to llvmpipe: measured
-        4.8 s of a 13.8 s reset on a loaded 2-core machine, twice per reset when multisampling was switched
+        Carrying the context: building one uploads every mesh and texture of the scene (~300k faces) to
+        llvmpipe: measured 4.8 s of a 13.8 s reset on a loaded 2-core machine, twice per reset when multisampling was switched
         off afterwards. A rebuilt simulator of the same task has the same meshes, textures and materials
         (only where the fixtures stand differs, and that lives in the model and data the scene is updated
         from on every frame), so the uploaded assets stay valid: frames are pixel-identical
@@ -305,16 +363,17 @@ class LiberoEnv:
         env = self.raw.env
         initialize_sim = env._initialize_sim
 
-        def initialize_sim_keeping_context(xml_string=None):
+        def rebuild_simulator(xml_string=None):
             # robosuite has destroyed the old simulator by now; `reset` kept its context.
             previous, self._carried_context = self._carried_context, None
-            initialize_sim(xml_string)
+            with _COMPILED_MODELS.compiling():
+                initialize_sim(xml_string)
             if previous is not None:
                 self._rebind_render_context(previous, env.sim)
             # A context robosuite builds next gets our framebuffer samples from the start, not after a rebuild.
             env.sim.model.vis.quality.offsamples = self.render_settings.offsamples
 
-        env._initialize_sim = initialize_sim_keeping_context
+        env._initialize_sim = rebuild_simulator
 
     def _rebind_render_context(self, context, sim) -> None:
         import mujoco

@@ -157,3 +157,37 @@ def test_an_episode_does_not_depend_on_the_episodes_its_env_ran_before():
         np.testing.assert_array_equal(later[0], first[0])
         np.testing.assert_array_equal(later[1], first[1])
     reused.close()
+
+
+@pytest.mark.slow
+def test_a_simulator_from_the_compiled_model_cache_runs_and_draws_as_a_freshly_compiled_one():
+    from edpa.envs.libero_env import _COMPILED_MODELS
+
+    actions = np.random.default_rng(1).uniform(-0.5, 0.5, size=(8, 7))
+
+    def episode(env):
+        observation = env.reset(init_state_index=1)
+        frames = [observation.frames["agentview"]]
+        for action in actions:
+            observation, _ = env.step(action)
+            frames.append(observation.frames["agentview"])
+        sim = env.raw.env.sim
+        return frames, np.array(sim.data.qpos), np.array(sim.data.qvel), np.array(sim.model.body_pos)
+
+    _COMPILED_MODELS.clear()
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(_COMPILED_MODELS, "capacity", 0)  # off: every reset compiles the XML
+        plain = LiberoEnv(("spatial", 4), image_size=64, cameras=("agentview",))
+        compiled = episode(plain)
+        plain.close()
+    env = LiberoEnv(("spatial", 4), image_size=64, cameras=("agentview",))  # compiles once, keeps the model
+    misses, hits = _COMPILED_MODELS.misses, _COMPILED_MODELS.hits
+    env.reset(init_state_index=2)  # another init state first (its own fixture placement)
+    cached = episode(env)
+    # A task's XML does not depend on the init state: neither reset compiled anything.
+    assert (_COMPILED_MODELS.misses, _COMPILED_MODELS.hits) == (misses, hits + 2)
+    for a, b in zip(compiled[0], cached[0]):
+        np.testing.assert_array_equal(a, b)
+    for a, b in zip(compiled[1:], cached[1:]):
+        np.testing.assert_array_equal(a, b)
+    env.close()

@@ -108,3 +108,20 @@ def test_signal_to_client_reaches_the_served_stage(server, tmp_path):
         assert time.monotonic() < deadline
     client.send_signal(signal.SIGTERM)
     assert client.wait(timeout=30) == 128 + signal.SIGTERM
+
+
+def test_simulator_is_preloaded_only_when_the_gl_backend_is_named(tmp_path):
+    address = str(tmp_path / "gl.sock")
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
+    for extra, expected in (({}, "not the simulator"), ({"MUJOCO_GL": "egl", "PYOPENGL_PLATFORM": "egl"},
+                                                        "and the simulator")):
+        process = subprocess.Popen([sys.executable, str(STAGES / "_stage_server.py"), address],
+                                   env={**env, **extra}, stdout=subprocess.PIPE, text=True)
+        try:
+            assert expected in process.stdout.readline()
+            # A client with another backend than the server's imported one runs locally.
+            result = run_script(tmp_path, address, "0", env_extra={"MUJOCO_GL": "osmesa"})
+            assert "refused" in result.stderr and "MUJOCO_GL" in result.stderr
+        finally:
+            process.terminate()
+            process.wait(timeout=30)
