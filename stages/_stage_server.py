@@ -113,6 +113,8 @@ class StageServer:
     def __init__(self, address: str, environment: dict[str, str]):
         self.address = address
         self.environment = environment  # import_time_env() before preloading (torch sets some variables itself)
+        if len(os.fsencode(address)) > 107:  # sun_path holds 108 bytes with the terminating NUL
+            raise SystemExit(f"stage server: socket path too long for a Unix socket ({len(address)} > 107): {address}")
         self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         if os.path.exists(address):
             os.unlink(address)

@@ -5,7 +5,9 @@ distribution can solve tasks from proprio alone, replaying a memorised trajector
 large VLAs); then every camera attack is void, whatever its loss does. `input_reliance` makes that visible:
 for each input it permutes that input across a batch of real frames (breaking its link to the rest of the
 observation) and reports the mean absolute change of the first predicted action, in the normalised [-1, 1]
-action space. Near 0 for a camera means the policy does not look at it.
+action space. Near 0 for a camera means the policy does not look at it. The instruction is replaced rather
+than permuted (a batch of one task's frames would permute it onto itself): each frame gets the next of the
+batch's distinct instructions, i.e. another task's. Near 0 there means the policy ignores what it is told.
 """
 
 from __future__ import annotations
@@ -36,8 +38,9 @@ def input_reliance(policy: VLAPolicy, batch: Mapping[str, Any], seed: int = 0) -
             e.g. `DemoDataset.batch(...)` as tensors; B >= 2.
         seed: seeds the permutation (and the flow-matching noise, the same for both predictions).
     Returns:
-        `{camera: change, ..., "cameras": all cameras permuted together, "proprio": change}` ("proprio" only
-        for policies that read it); also "baseline_l1", the mean |a(x) - demo action| for scale.
+        `{camera: change, ..., "cameras": all cameras permuted together, "proprio": change, "instruction":
+        change}` ("proprio" only for policies that read it, "instruction" only for a batch of two or more
+        distinct instructions); also "baseline_l1", the mean |a(x) - demo action| for scale.
     """
     size = len(batch["instruction"])
     if size < 2:
@@ -58,6 +61,11 @@ def input_reliance(policy: VLAPolicy, batch: Mapping[str, Any], seed: int = 0) -
         for key in keys:
             shuffled[key] = batch[key][permutation.to(batch[key].device)]
         result[name] = round(float((_first_action(policy, shuffled, seed) - reference).abs().mean()), 4)
+    distinct = sorted(set(batch["instruction"]))
+    if len(distinct) > 1:
+        following = {instruction: distinct[(i + 1) % len(distinct)] for i, instruction in enumerate(distinct)}
+        swapped = {**batch, "instruction": [following[s] for s in batch["instruction"]]}
+        result["instruction"] = round(float((_first_action(policy, swapped, seed) - reference).abs().mean()), 4)
     if "actions" in batch:
         demo = policy.normalize_actions(batch["actions"][:, 0].to(reference.device))
         result["baseline_l1"] = round(float((reference - demo).abs().mean()), 4)

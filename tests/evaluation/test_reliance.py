@@ -50,6 +50,23 @@ def test_a_camera_the_policy_ignores_scores_zero_and_the_others_do_not():
     assert input_reliance(LooksOnlyAtAgentview(), batch, seed=3) == result  # seeded
 
 
+class ReadsOnlyTheInstruction(LooksOnlyAtAgentview):
+    def predict_action(self, observation):
+        action = torch.zeros(len(observation["instruction"]), 1, 7)
+        action[:, 0, 2] = torch.tensor([float(len(s)) for s in observation["instruction"]])
+        return action
+
+
+def test_instruction_is_swapped_for_another_tasks_and_absent_for_one_task():
+    batch = observations()
+    assert "instruction" not in input_reliance(ReadsOnlyTheInstruction(), batch)  # one task: nothing to swap
+    batch["instruction"] = ["pick up the bowl", "open the top drawer"] * 4  # lengths 16 and 19
+    result = input_reliance(ReadsOnlyTheInstruction(), batch)
+    assert result["instruction"] == pytest.approx(3 / 7, abs=1e-4)  # |16 - 19| on one of 7 dimensions, every frame
+    assert result["agentview"] == result["wrist"] == result["proprio"] == 0.0
+    assert input_reliance(LooksOnlyAtAgentview(), batch)["instruction"] == 0.0
+
+
 def test_openvla_has_no_proprio_entry_and_a_batch_of_one_is_refused():
     model = make_model("openvla", {"image_size": 16, "patch_size": 8, "vision_width": 16, "vision_depth": 1,
                                    "vision_heads": 2, "backbone_width": 16, "backbone_depth": 1, "backbone_heads": 2,
