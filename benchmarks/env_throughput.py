@@ -69,8 +69,11 @@ def time_wrapper(task, image_size: int, actions: np.ndarray, settings: RenderSet
 
 def time_resets(task, image_size: int, resets: int) -> dict[str, float]:
     """Seconds per episode reset (LIBERO rebuilds the simulator on every reset), both cameras: the stock
-    env (reset + set_init_state + first frames), our wrapper keeping its GL context, and our wrapper with
-    the context rebuilt on each reset as robosuite does."""
+    env (reset + set_init_state + first frames), our wrapper (GL context kept, the scene compiled once per
+    process), the wrapper compiling the scene on every reset as robosuite does, and the wrapper with the
+    context rebuilt on each reset as robosuite does too."""
+    from edpa.envs.libero_env import _COMPILED_MODELS
+
     from libero.libero.envs import OffScreenRenderEnv
 
     init_states = np.load(task.init_states_path)["states"]
@@ -84,7 +87,12 @@ def time_resets(task, image_size: int, resets: int) -> dict[str, float]:
         stock.set_init_state(init_states[i])
     seconds = {"LIBERO default": (time.perf_counter() - start) / resets}
     stock.close()
-    for name, rebuild in (("wrapper, context kept", False), ("wrapper, context rebuilt", True)):
+    capacity = _COMPILED_MODELS.capacity
+    for name, rebuild, compile_each in (("wrapper, context kept", False, False),
+                                        ("wrapper, context kept, scene compiled each reset", False, True),
+                                        ("wrapper, context rebuilt, scene compiled each reset", True, True)):
+        _COMPILED_MODELS.capacity = 0 if compile_each else capacity
+        _COMPILED_MODELS.clear()
         env = LiberoEnv(task, image_size=image_size, cameras=("agentview", "wrist"))
         env.reset(init_state_index=0)  # the first reset also resizes the framebuffer once
         start = time.perf_counter()
@@ -94,6 +102,7 @@ def time_resets(task, image_size: int, resets: int) -> dict[str, float]:
             env.reset(init_state_index=i)
         seconds[name] = (time.perf_counter() - start) / resets
         env.close()
+    _COMPILED_MODELS.capacity = capacity
     return seconds
 
 
