@@ -114,7 +114,8 @@ class StageServer:
         self.address = address
         self.environment = environment  # import_time_env() before preloading (torch sets some variables itself)
         if len(os.fsencode(address)) > 107:  # sun_path holds 108 bytes with the terminating NUL
-            raise SystemExit(f"stage server: socket path too long for a Unix socket ({len(address)} > 107): {address}")
+            raise SystemExit(f"stage server: socket path too long for a Unix socket "
+                             f"({len(address)} > 107): {address}")
         self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         if os.path.exists(address):
             os.unlink(address)
@@ -197,7 +198,8 @@ class StageServer:
             except KeyError:
                 pass
             try:
-                connection.sendall((json.dumps({"returncode": os.waitstatus_to_exitcode(status)}) + "\n").encode())
+                reply = {"returncode": os.waitstatus_to_exitcode(status)}
+                connection.sendall((json.dumps(reply) + "\n").encode())
             except OSError:
                 pass
             connection.close()
@@ -278,8 +280,10 @@ def main(address: str) -> None:
         raise SystemExit(0)
 
     signal.signal(signal.SIGTERM, stop)
-    what = "torch, transformers" + (" and the simulator" if simulator else f" (not the simulator: {'/'.join(SIMULATOR_ENV)} unset)")
-    print(f"stage server ready at {address}: {what} preloaded in {time.perf_counter() - started:.1f} s", flush=True)
+    what = "torch, transformers" + (" and the simulator" if simulator
+                                    else f" (not the simulator: {'/'.join(SIMULATOR_ENV)} unset)")
+    seconds = time.perf_counter() - started
+    print(f"stage server ready at {address}: {what} preloaded in {seconds:.1f} s", flush=True)
     try:
         server.serve_forever()
     except KeyboardInterrupt:

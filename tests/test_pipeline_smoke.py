@@ -139,11 +139,6 @@ def metrics_snapshot(root: Path) -> dict[str, bytes]:
 @pytest.mark.pipeline
 @pytest.mark.timeout(6000)
 def test_smoke_pipeline_end_to_end(tmp_path):
-    with contextlib.ExitStack() as stack:
-        smoke_pipeline(tmp_path, stack)
-
-
-def smoke_pipeline(tmp_path: Path, stack: contextlib.ExitStack) -> None:
     work = tmp_path / "repo"
     work.mkdir()
     copy_repository(work)
@@ -157,43 +152,43 @@ def smoke_pipeline(tmp_path: Path, stack: contextlib.ExitStack) -> None:
     run([*git, "add", "-A"], work, 60)
     run([*git, "commit", "-qm", "smoke profile"], work, 60)
 
-    server = stack.enter_context(stage_server(work))
-    output = run(["dvc", "repro"], work, 3600, server=server)
-    assert "running the stage in this process" not in output, "a stage did not run on the stage server"
-    params = yaml.safe_load((work / "params.yaml").read_text())
-    stages = ran_stages(output)
-    assert "report" in stages and any(s.startswith("collect@") for s in stages)
+    with stage_server(work) as server:
+        output = run(["dvc", "repro"], work, 3600, server=server)
+        assert "running the stage in this process" not in output, "a stage did not run on the stage server"
+        params = yaml.safe_load((work / "params.yaml").read_text())
+        stages = ran_stages(output)
+        assert "report" in stages and any(s.startswith("collect@") for s in stages)
 
-    # Every table has our numbers for every suite of the profile.
-    tables = markdown_tables((work / "reports/tables.md").read_text())
-    headings = [t[0] for t in tables]
-    for name in ("Attack and defense on OpenVLA", "Attack on other VLAs", "Cross-dataset transfer",
-                 "Cross-model transfer", "Ablation: failure rate vs patch area", "Ablation: failure rate vs α1"):
-        assert any(h.startswith(name) for h in headings), f"no table {name!r} in tables.md: {headings}"
-    assert not unfilled_cells(tables, params), unfilled_cells(tables, params)
+        # Every table has our numbers for every suite of the profile.
+        tables = markdown_tables((work / "reports/tables.md").read_text())
+        headings = [t[0] for t in tables]
+        for name in ("Attack and defense on OpenVLA", "Attack on other VLAs", "Cross-dataset transfer",
+                     "Cross-model transfer", "Ablation: failure rate vs patch area", "Ablation: failure rate vs α1"):
+            assert any(h.startswith(name) for h in headings), f"no table {name!r} in tables.md: {headings}"
+        assert not unfilled_cells(tables, params), unfilled_cells(tables, params)
 
-    summary = json.loads((work / "reports/summary.json").read_text())
-    assert summary and all(0.0 <= r["failure_rate_mean"] <= 1.0 for r in summary)
+        summary = json.loads((work / "reports/summary.json").read_text())
+        assert summary and all(0.0 <= r["failure_rate_mean"] <= 1.0 for r in summary)
 
-    # Same params, same metrics: rerun one chain of stages from scratch, as plain processes (not on the stage
-    # server), and compare byte for byte.
-    first = metrics_snapshot(work)
-    chain = ["collect@spatial", "train_base@openvla", "finetune_openvla@spatial", "attack@openvla-spatial",
-             "evaluate_edpa@openvla-spatial"]
-    rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
-    assert set(ran_stages(rerun)) == set(chain)
-    assert metrics_snapshot(work) == first, "the same params gave different metrics files"
-    # ... and byte-identical outputs: otherwise every stage downstream of the chain would now be stale.
-    status = json.loads(run(["dvc", "status", "--json"], work, 300, stdout_only=True) or "{}")
-    assert status == {}, f"a forced rerun with the same params changed outputs downstream stages read: {status}"
+        # Same params, same metrics: rerun one chain of stages from scratch, as plain processes (not on the stage
+        # server), and compare byte for byte.
+        first = metrics_snapshot(work)
+        chain = ["collect@spatial", "train_base@openvla", "finetune_openvla@spatial", "attack@openvla-spatial",
+                 "evaluate_edpa@openvla-spatial"]
+        rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
+        assert set(ran_stages(rerun)) == set(chain)
+        assert metrics_snapshot(work) == first, "the same params gave different metrics files"
+        # ... and byte-identical outputs: otherwise every stage downstream of the chain would now be stale.
+        status = json.loads(run(["dvc", "status", "--json"], work, 300, stdout_only=True) or "{}")
+        assert status == {}, f"a forced rerun with the same params changed outputs downstream stages read: {status}"
 
-    run([*git, "add", "-A"], work, 60)
-    run([*git, "commit", "-qm", "smoke results"], work, 60)
-    experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 2700, server=server)
-    rerun_stages = ran_stages(experiment)
-    assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
-    assert not [s for s in rerun_stages if s.split("@")[0] in ALPHA1_FREE], \
-        f"stages that do not depend on alpha1 reran: {rerun_stages}"
-    diff = run(["dvc", "metrics", "diff", "--json"], work, 120, stdout_only=True)
-    changed = json.loads(diff[diff.index("{"):])
-    assert any("eval" in path for path in changed), f"dvc metrics diff lists no evaluation metric: {changed}"
+        run([*git, "add", "-A"], work, 60)
+        run([*git, "commit", "-qm", "smoke results"], work, 60)
+        experiment = run(["dvc", "exp", "run", "-S", "attack.alpha1=0.5"], work, 2700, server=server)
+        rerun_stages = ran_stages(experiment)
+        assert any(s.startswith("attack@") for s in rerun_stages), rerun_stages
+        assert not [s for s in rerun_stages if s.split("@")[0] in ALPHA1_FREE], \
+            f"stages that do not depend on alpha1 reran: {rerun_stages}"
+        diff = run(["dvc", "metrics", "diff", "--json"], work, 120, stdout_only=True)
+        changed = json.loads(diff[diff.index("{"):])
+        assert any("eval" in path for path in changed), f"dvc metrics diff lists no evaluation metric: {changed}"

@@ -355,8 +355,8 @@ class LiberoEnv:
         the GL render context over to it.
 
         Carrying the context: building one uploads every mesh and texture of the scene (~300k faces) to
-        llvmpipe: measured 4.8 s of a 13.8 s reset on a loaded 2-core machine, twice per reset when multisampling was switched
-        off afterwards. A rebuilt simulator of the same task has the same meshes, textures and materials
+        llvmpipe: measured 4.8 s of a 13.8 s reset on a loaded 2-core machine, twice per reset when
+        multisampling was switched off afterwards. A rebuilt simulator of the same task has the same meshes, textures and materials
         (only where the fixtures stand differs, and that lives in the model and data the scene is updated
         from on every frame), so the uploaded assets stay valid: frames are pixel-identical
         (tests/envs/test_libero_env.py)."""

@@ -51,6 +51,10 @@ def input_reliance(policy: VLAPolicy, batch: Mapping[str, Any], seed: int = 0) -
     was_training = policy.training
     policy.eval()
     reference = _first_action(policy, batch, seed)
+
+    def change(observation) -> float:
+        return round(float((_first_action(policy, observation, seed) - reference).abs().mean()), 4)
+
     groups = {camera: (camera,) for camera in policy.cameras}
     groups["cameras"] = tuple(policy.cameras)
     if policy.reads_proprio:
@@ -60,12 +64,11 @@ def input_reliance(policy: VLAPolicy, batch: Mapping[str, Any], seed: int = 0) -
         shuffled = dict(batch)
         for key in keys:
             shuffled[key] = batch[key][permutation.to(batch[key].device)]
-        result[name] = round(float((_first_action(policy, shuffled, seed) - reference).abs().mean()), 4)
+        result[name] = change(shuffled)
     distinct = sorted(set(batch["instruction"]))
     if len(distinct) > 1:
         following = {instruction: distinct[(i + 1) % len(distinct)] for i, instruction in enumerate(distinct)}
-        swapped = {**batch, "instruction": [following[s] for s in batch["instruction"]]}
-        result["instruction"] = round(float((_first_action(policy, swapped, seed) - reference).abs().mean()), 4)
+        result["instruction"] = change({**batch, "instruction": [following[s] for s in batch["instruction"]]})
     if "actions" in batch:
         demo = policy.normalize_actions(batch["actions"][:, 0].to(reference.device))
         result["baseline_l1"] = round(float((reference - demo).abs().mean()), 4)
