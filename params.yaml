@@ -40,6 +40,8 @@ train:
     batch_size: 32
     lr: 3.0e-4
     warmup_steps: 50
+    suite_steps:           # long's 13,956 demo frames got 4.1 passes at 1,800 steps (spatial's 5,887: 9.8) and its
+      long: 4300           # victim solved 1/30 clean episodes (session 34); 4,300 steps give it 9.9 passes
   finetune_all:            # pi0's one fine-tune on every suite: 1800 steps (a quarter of a per-suite victim's samples
     steps: 7200            # per suite) gave 10/30 clean on spatial; 7200 gave 20/30 (evaluate_pi0@spatial, session
     batch_size: 32         # 12), in 50.6 min here

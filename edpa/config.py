@@ -141,12 +141,25 @@ class OptimizationParams:
     lr: float = 3e-4
     warmup_steps: int = 100
     weight_decay: float = 0.01
+    # Optimizer steps for the listed suites' per-suite runs instead of `steps` (e.g. {long: 4300}): a suite with
+    # more demo frames gets as many passes over its data as the others at the same `steps`.
+    suite_steps: dict = field(default_factory=dict)
 
     def __post_init__(self):
+        from edpa.envs.suites import SUITES
+
         _check(self.steps >= 1, "steps", f"must be >= 1, got {self.steps}")
         _check(self.batch_size >= 1, "batch_size", f"must be >= 1, got {self.batch_size}")
         _check(self.lr > 0, "lr", f"must be > 0, got {self.lr}")
         _check(0 <= self.warmup_steps <= self.steps, "warmup_steps", f"must be in [0, steps], got {self.warmup_steps}")
+        for suite, steps in self.suite_steps.items():
+            _check(suite in SUITES, "suite_steps", f"unknown suite {suite!r}; allowed: {', '.join(SUITES)}")
+            _check(isinstance(steps, int) and not isinstance(steps, bool) and steps >= max(1, self.warmup_steps),
+                   f"suite_steps.{suite}", f"must be an integer >= max(1, warmup_steps), got {steps!r}")
+
+    def steps_for(self, suite: str) -> int:
+        """Optimizer steps of a run on `suite` ("all" for a run on every suite)."""
+        return self.suite_steps.get(suite, self.steps)
 
 
 @dataclass(frozen=True)

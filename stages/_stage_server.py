@@ -51,6 +51,16 @@ def import_time_env(environ) -> dict[str, str]:
             if k.startswith(IMPORT_TIME_ENV_PREFIXES) and k not in IMPORT_TIME_ENV_EXEMPT}
 
 
+def warm_numba() -> None:
+    """robosuite's controllers and transforms are numba kernels loaded from numba's disk cache on first call;
+    the first call in a process also initialises numba itself (~0.5 s of every simulator stage). One call
+    here does that once for every child."""
+    import numpy as np
+    from robosuite.utils import transform_utils
+
+    transform_utils.mat2quat(np.eye(3))
+
+
 def hand_over(module_name: str) -> None:
     """Called first by every stage script with its `__name__`: when a stage server answers at
     `$EDPA_STAGE_SERVER`, it runs this stage and this process exits with the stage's status. Returns (and the
@@ -271,6 +281,8 @@ def main(address: str) -> None:
     simulator = all(os.environ.get(name) for name in SIMULATOR_ENV)
     for name in PRELOAD + (PRELOAD_SIMULATOR if simulator else ()):
         importlib.import_module(name)
+    if simulator:
+        warm_numba()
     leaked = sorted(m for m in sys.modules if m == "edpa" or m.startswith("edpa."))
     if leaked:  # a preloaded package imported the project's code: a stage could then run stale code
         raise SystemExit(f"stage server: preloading imported {leaked}; refusing to serve")

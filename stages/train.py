@@ -52,6 +52,7 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
         else:
             optimization = p.train.finetune_openvla if family == "openvla" else p.train.finetune
         policy = load_policy(models / "base" / family)
+    steps = optimization.steps_for(suite)
     dataset = DemoDataset(demo_files(demos, suites, p.tasks), cameras=tuple(policy.cameras), chunk=policy.chunk,
                           image_size=p.env.image_size)
     if kind == "base":
@@ -59,7 +60,7 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
         policy.set_action_stats(ActionStats.from_array(dataset.actions), ActionStats.from_array(dataset.proprio, raw_dims=()))
     started = time.perf_counter()
     history = train_policy(policy, dataset.iterate_batches(optimization.batch_size, seed=p.train.seed),
-                           steps=optimization.steps, lr=optimization.lr, weight_decay=optimization.weight_decay,
+                           steps=steps, lr=optimization.lr, weight_decay=optimization.weight_decay,
                            warmup_steps=optimization.warmup_steps, seed=p.train.seed, log_every=p.train.log_every,
                            augment=p.train.augment)
     wall = time.perf_counter() - started
@@ -69,15 +70,15 @@ def main(kind: str, family: str, suite: str = typer.Argument("all"), params: Pat
         policy.save(tmp)
     write_history_csv(plots_dir / f"{kind}-{name}.csv", history)
     write_json(metrics_dir / f"{kind}-{name}.json", {
-        "family": family, "kind": kind, "suites": suites, "steps": optimization.steps,
-        "batch_size": optimization.batch_size, "samples": optimization.steps * optimization.batch_size,
+        "family": family, "kind": kind, "suites": suites, "steps": steps,
+        "batch_size": optimization.batch_size, "samples": steps * optimization.batch_size,
         "demo_frames": len(dataset), "episodes": dataset.num_episodes,
         "final_loss": float(np.mean([h["loss"] for h in history[-3:]])),
         "parameters": sum(t.numel() for t in policy.parameters()),
         "input_reliance": reliance,
     })
     write_timing(metrics_dir / f"{kind}-{name}.json", wall, threads=p.train.threads,
-                 samples_per_s=round(optimization.steps * optimization.batch_size / wall, 1))
+                 samples_per_s=round(steps * optimization.batch_size / wall, 1))
 
 
 if __name__ == "__main__":

@@ -125,3 +125,17 @@ def test_simulator_is_preloaded_only_when_the_gl_backend_is_named(tmp_path):
         finally:
             process.terminate()
             process.wait(timeout=30)
+
+
+def test_warm_numba_loads_a_robosuite_kernel_in_the_server_so_children_inherit_it():
+    code = textwrap.dedent(f"""
+        import sys
+        sys.path.insert(0, {str(STAGES)!r})
+        import _stage_server
+        from robosuite.utils import transform_utils
+        before = len(transform_utils.mat2quat.signatures)
+        _stage_server.warm_numba()
+        print(before, len(transform_utils.mat2quat.signatures))
+    """)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True)
+    assert out.stdout.split() == ["0", "1"]

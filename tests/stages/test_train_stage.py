@@ -23,7 +23,7 @@ def workspace(tmp_path):
         "train:\n  threads: 1\n  log_every: 1\n  vit_patch_size: 8\n  random_shift_pixels: 0\n"
         "  base: {steps: 2, batch_size: 2, warmup_steps: 0}\n"
         "  finetune: {steps: 3, batch_size: 2, warmup_steps: 0}\n"
-        "  finetune_openvla: {steps: 4, batch_size: 2, warmup_steps: 0}\n"
+        "  finetune_openvla: {steps: 4, batch_size: 2, warmup_steps: 0, suite_steps: {object: 6}}\n"
         "  finetune_all: {steps: 5, batch_size: 2, warmup_steps: 0}\n"
         f"  models: {{openvla_oft: {TINY}, openvla: {TINY}}}\n")
     return {"params": params, "demos": tmp_path / "demos", "models": tmp_path / "models",
@@ -52,3 +52,13 @@ def test_the_openvla_family_fine_tunes_with_its_own_recipe_train_finetune_openvl
     train_stage.main("finetune", "openvla", "spatial", **dirs)
     metrics = json.loads((tmp_path / "metrics/finetune-openvla-spatial.json").read_text())
     assert (metrics["steps"], metrics["suites"]) == (4, ["spatial"])
+
+
+def test_suite_steps_set_one_suites_fine_tune_budget_and_leave_the_others_at_steps(tmp_path):
+    dirs = workspace(tmp_path)
+    train_stage.main("base", "openvla", "all", **dirs)
+    train_stage.main("finetune", "openvla", "object", **dirs)
+    metrics = json.loads((tmp_path / "metrics/finetune-openvla-object.json").read_text())
+    assert (metrics["steps"], metrics["samples"]) == (6, 12)
+    rows = (tmp_path / "plots/finetune-openvla-object.csv").read_text().strip().splitlines()
+    assert len(rows) == 1 + 6
