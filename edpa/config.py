@@ -196,6 +196,10 @@ class TrainParams:
             _check(family in FAMILIES, "models", f"unknown family {family!r}; allowed: {', '.join(FAMILIES)}")
             _check(isinstance(self.models[family], dict), "models",
                    f"{family}'s entry must be a mapping of config overrides ({{}} for none), got {self.models[family]!r}")
+        # The base and the all-suite fine-tune are one run over every suite: a per-suite count would be ignored.
+        for recipe in ("base", "finetune_all"):
+            _check(not getattr(self, recipe).suite_steps, f"{recipe}.suite_steps",
+                   "a run over every suite has no per-suite budget; set steps")
         _check(self.threads >= 1, "threads", f"must be >= 1, got {self.threads}")
         _check(self.vit_patch_size is None or self.vit_patch_size >= 1, "vit_patch_size",
                f"must be null or >= 1, got {self.vit_patch_size}")
