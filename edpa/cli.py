@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -42,3 +43,32 @@ def stage(ctx: typer.Context, name: str) -> None:
         typer.echo(f"error: no stage script {script}; available: {', '.join(available)}", err=True)
         raise typer.Exit(2)
     raise typer.Exit(subprocess.call([sys.executable, str(script), *ctx.args]))
+
+
+def _episode_records(path: Path) -> list:
+    try:
+        records = json.loads(path.read_text())
+    except (OSError, ValueError) as error:
+        raise ValueError(f"{path}: not a readable episodes JSON file ({error})") from None
+    if isinstance(records, dict):  # tolerate {"episodes": [...]} wrappers
+        records = records.get("episodes")
+    if not isinstance(records, list):
+        raise ValueError(f"{path}: expected a list of episode records, as reports/eval/<cell>.episodes.json holds")
+    return records
+
+
+@app.command()
+def compare(a: Path, b: Path) -> None:
+    """Compare two evaluation cells episode by episode (reports/eval/<cell>.episodes.json): failure rates on
+    the episodes both ran, the discordant episodes and the exact McNemar p-value."""
+    from edpa.evaluation.paired import compare_paired
+
+    try:
+        result = compare_paired(_episode_records(a), _episode_records(b))
+    except (ValueError, KeyError, TypeError) as error:
+        detail = f"missing field {error}" if isinstance(error, KeyError) else str(error)
+        typer.echo(f"error: {detail}", err=True)
+        raise typer.Exit(2) from None
+    typer.echo(f"episodes {result.episodes}: FR A {100 * result.failure_rate_a:.1f}% B {100 * result.failure_rate_b:.1f}%"
+               f" | only A fails {result.only_a_fails}, only B fails {result.only_b_fails}"
+               f" | exact McNemar p = {result.p_value:.3g}")
