@@ -47,6 +47,13 @@ def paper_results() -> Results:
 COMPARABLE_SPREAD = 0.05
 CLEAN_COST_TOLERANCE = 0.05
 FLAT_SPREAD = 0.10
+# Failure rates are episode counts over episodes, so a difference that prints as the threshold is the threshold:
+# 1.0 - 0.95 = 0.050000000000000044 must pass "<= 5 pp".
+FLOAT_SLACK = 1e-9
+
+
+def _within(value: float, bound: float) -> bool:
+    return value <= bound + FLOAT_SLACK
 
 
 @dataclass(frozen=True)
@@ -202,7 +209,7 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
     def comparable(cells):
         spread = max(c.mean for c in cells) - min(c.mean for c in cells)
         values = ", ".join(f"{n} {_pct(c.mean)}" for n, c in zip(("UADA", "UPA", "EDPA"), cells))
-        return spread <= COMPARABLE_SPREAD, f"{values}: spread {_pct(spread)} <= {_pct(COMPARABLE_SPREAD)} pp"
+        return _within(spread, COMPARABLE_SPREAD), f"{values}: spread {_pct(spread)} <= {_pct(COMPARABLE_SPREAD)} pp"
 
     add("attacks_comparable", "on openvla, UADA, UPA and EDPA differ only marginally",
         f"openvla original, max - min of mean FR over UADA, UPA, EDPA <= {_pct(COMPARABLE_SPREAD)} pp",
@@ -259,7 +266,7 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
 
     def small_cost(cells):
         cost = cells[0].mean - cells[1].mean
-        return cost <= CLEAN_COST_TOLERANCE, (f"{_pct(cells[0].mean)} - {_pct(cells[1].mean)} = {_pct(cost)} "
+        return _within(cost, CLEAN_COST_TOLERANCE), (f"{_pct(cells[0].mean)} - {_pct(cells[1].mean)} = {_pct(cost)} "
                                               f"<= {_pct(CLEAN_COST_TOLERANCE)} pp")
 
     add("defense_clean_cost", "the defense costs little clean performance (openvla)",
@@ -297,7 +304,7 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
         if len(series) < 2:
             return NOT_EVALUATED, f"openvla_oft: {len(series)} alpha1 point(s)"
         spread = max(c.mean for _, c in series) - min(c.mean for _, c in series)
-        ok = spread <= FLAT_SPREAD
+        ok = _within(spread, FLAT_SPREAD)
         status = (REPRODUCED if ok else NOT_REPRODUCED) if (complete or not ok) else NOT_EVALUATED
         note = "" if complete else ", grid incomplete"
         return status, (f"openvla_oft [{_series_text(series, 'alpha1')}]: spread {_pct(spread)} <= "

@@ -257,3 +257,21 @@ def test_rows_set_aside_for_another_victim_are_listed_with_the_reason(requiremen
     assert ("| openvla | spatial | edpa | True | False | — | — | — | 50.0 ± 0.0 (n=30) | victim old, the clean "
             "cell's is new |") in section
     assert "## Rows set aside" not in render_tables(synthetic_rows(), requirements, [])
+
+
+
+def _with_openvla_attacks(uada, upa, edpa):
+    rows = [r for r in synthetic_rows() if not (r["family"] == "openvla" and not r["defended"]
+                                                and r["condition"] in ("uada", "upa", "edpa"))]
+    for suite in ("spatial", "object", "goal", "long"):
+        rows += [row("openvla", suite, "uada", uada), row("openvla", suite, "upa", upa),
+                 row("openvla", suite, "edpa", edpa)]
+    return rows
+
+
+def test_a_spread_exactly_at_the_threshold_passes_despite_float_rounding():
+    # 1.0 - 0.95 is 0.050000000000000044 in floats; "differ by at most 5 pp" must hold for 100 vs 95%.
+    claim = claims_of(_with_openvla_attacks(1.0, 0.95, 1.0))["attacks_comparable"]
+    assert claim.status == REPRODUCED, claim.evidence
+    assert "spread 5.0 <= 5.0 pp" in claim.evidence
+    assert claims_of(_with_openvla_attacks(1.0, 0.94, 1.0))["attacks_comparable"].status == NOT_REPRODUCED
