@@ -47,8 +47,8 @@ def paper_results() -> Results:
 COMPARABLE_SPREAD = 0.05
 CLEAN_COST_TOLERANCE = 0.05
 FLAT_SPREAD = 0.10
-# Failure rates are episode counts over episodes, so a difference that prints as the threshold is the threshold:
-# 1.0 - 0.95 = 0.050000000000000044 must pass "<= 5 pp".
+# Every non-strict comparison of the claims (<=, >=): failure rates are episode counts over episodes, so values that
+# print equal are equal: 1.0 - 0.95 = 0.050000000000000044 must pass "<= 5 pp".
 FLOAT_SLACK = 1e-9
 
 
@@ -158,7 +158,7 @@ def _monotone_claim(results: Results, families: Sequence[str], parameter: str, g
             parts.append(f"{family}: not evaluated ({len(series)} point(s))")
             continue
         means = [c.mean for _, c in series]
-        ok = all(b >= a for a, b in itertools.pairwise(means)) and means[-1] > means[0]
+        ok = all(_within(a, b) for a, b in itertools.pairwise(means)) and means[-1] > means[0]
         outcome = ok if (complete or not ok) else None
         outcomes.append(outcome)
         note = "" if complete else ", grid incomplete"
@@ -200,7 +200,7 @@ def _claims_on(results: Results, requirements) -> list[tuple[str, str, str, tupl
 
     def at_least_baselines(cells):
         edpa, uada, upa = (c.mean for c in cells)
-        return edpa >= max(uada, upa), f"EDPA {_pct(edpa)} >= max(UADA {_pct(uada)}, UPA {_pct(upa)})"
+        return _within(max(uada, upa), edpa), f"EDPA {_pct(edpa)} >= max(UADA {_pct(uada)}, UPA {_pct(upa)})"
 
     add("edpa_vs_whitebox", "on openvla, EDPA is at least as effective as the white-box UADA and UPA",
         "openvla original, mean FR EDPA >= max(UADA, UPA)",

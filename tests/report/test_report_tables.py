@@ -259,7 +259,6 @@ def test_rows_set_aside_for_another_victim_are_listed_with_the_reason(requiremen
     assert "## Rows set aside" not in render_tables(synthetic_rows(), requirements, [])
 
 
-
 def _with_openvla_attacks(uada, upa, edpa):
     rows = [r for r in synthetic_rows() if not (r["family"] == "openvla" and not r["defended"]
                                                 and r["condition"] in ("uada", "upa", "edpa"))]
