@@ -21,6 +21,26 @@ stages:
       - reports/metrics/collect_${item.suite}.json:
           cache: false
 
+  expert:                  # the expert as an oracle on the fixed evaluation init states; no demo depends on it
+    matrix:
+      suite: ${suites}
+    cmd: python stages/expert.py ${item.suite}
+    deps:
+      - stages/expert.py
+      - stages/_common.py
+      - edpa/envs
+      - edpa/experts
+      - edpa/data/collection.py
+      - edpa/executors.py
+    params:
+      - tasks
+      - env.render_size
+      - env.render
+      - expert
+    metrics:
+      - reports/metrics/expert_${item.suite}.json:
+          cache: false
+
   train_base:
     matrix:
       family: ${train.families}
@@ -923,6 +943,10 @@ metrics:
   - reports/metrics/collect_object.json
   - reports/metrics/collect_goal.json
   - reports/metrics/collect_long.json
+  - reports/metrics/expert_spatial.json
+  - reports/metrics/expert_object.json
+  - reports/metrics/expert_goal.json
+  - reports/metrics/expert_long.json
 
 plots:
   - reports/plots/ablation_patch_area.csv:

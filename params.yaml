@@ -21,7 +21,11 @@ collect:
   noise_scale: 0.05        # seeded noise on the expert's actions / waypoints
   seed: 0
   workers: 2               # one simulator per process
-  oracle_inits: 50         # fixed init states on which the expert's own success is measured (no rendering)
+
+expert:                    # stage expert@<suite>: the expert's own success, as an oracle policy (no rendering)
+  inits: 50                # on LIBERO's fixed init states 0..inits-1 of every task in `tasks`
+  seed: 0
+  workers: 2
 
 train:
   families: [openvla, openvla_oft, pi0]

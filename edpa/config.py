@@ -117,7 +117,6 @@ class CollectParams:
     noise_scale: float = 0.05  # seeded noise on the expert's actions and waypoints
     seed: int = 0  # attempt k of task t uses placement seed (seed + 1) * 1_000_000 + t * 10_000 + k
     workers: int = 2  # simulator processes (one simulator each, one llvmpipe thread each)
-    oracle_inits: int = 50  # fixed evaluation init states on which the expert's success is measured
 
     def __post_init__(self):
         _check(self.demos_per_task >= 1, "demos_per_task", f"must be >= 1, got {self.demos_per_task}")
@@ -128,7 +127,19 @@ class CollectParams:
         )
         _check(0.0 <= self.noise_scale <= 0.5, "noise_scale", f"must be in [0, 0.5], got {self.noise_scale}")
         _check(self.workers >= 1, "workers", f"must be >= 1, got {self.workers}")
-        _check(0 <= self.oracle_inits <= 50, "oracle_inits", f"must be in [0, 50], got {self.oracle_inits}")
+
+
+@dataclass(frozen=True)
+class ExpertParams:
+    """The scripted expert as an oracle policy on the fixed evaluation init states (stage expert@<suite>)."""
+
+    inits: int = 50  # fixed init states 0..inits-1 of each task; physics only, nothing rendered
+    seed: int = 0  # the expert's own random draws (no action noise here)
+    workers: int = 2  # simulator processes
+
+    def __post_init__(self):
+        _check(1 <= self.inits <= 50, "inits", f"must be in [1, 50], got {self.inits}")
+        _check(self.workers >= 1, "workers", f"must be >= 1, got {self.workers}")
 
 
 FAMILIES = ("openvla", "openvla_oft", "pi0")
@@ -346,6 +357,7 @@ class Params:
     tasks: list[int] = field(default_factory=lambda: [0, 1, 2])  # task indices used in every suite, everywhere
     env: EnvParams = field(default_factory=EnvParams)
     collect: CollectParams = field(default_factory=CollectParams)
+    expert: ExpertParams = field(default_factory=ExpertParams)
     train: TrainParams = field(default_factory=TrainParams)
     evaluate: EvaluateParams = field(default_factory=EvaluateParams)
     attack: AttackParams = field(default_factory=AttackParams)

@@ -18,7 +18,11 @@ collect:
   noise_scale: 0.05
   seed: 0
   workers: 2
-  oracle_inits: 50
+
+expert:
+  inits: 50
+  seed: 0
+  workers: 2
 
 train:
   families: [openvla, openvla_oft, pi0]

@@ -17,7 +17,11 @@ collect:
   noise_scale: 0.05
   seed: 0
   workers: 1
-  oracle_inits: 1
+
+expert:
+  inits: 1
+  seed: 0
+  workers: 1
 
 train:
   families: [openvla, openvla_oft, pi0]

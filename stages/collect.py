@@ -1,8 +1,10 @@
-"""Stage collect@<suite>: scripted demonstrations on real LIBERO tasks, and the expert's measured success.
+"""Stage collect@<suite>: scripted demonstrations on real LIBERO tasks.
 
     python stages/collect.py <suite> [--params params.yaml]
 
-Writes data/demos/<suite>/<task_name>_demo.hdf5 (LIBERO's layout) and reports/metrics/collect_<suite>.json.
+Writes data/demos/<suite>/<task_name>_demo.hdf5 (LIBERO's layout) and reports/metrics/collect_<suite>.json
+(attempts, demos kept, frames per task). The expert's success on the fixed evaluation init states is
+stage expert@<suite> (stages/expert.py).
 """
 
 from __future__ import annotations
@@ -46,12 +48,6 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
     def spec(task, cameras):
         return EnvSpec(suite, task.index, p.env.render_size, cameras, render)  # demos keep the camera resolution
 
-    # The expert as an oracle policy on the 50 fixed evaluation states, physics only.
-    oracle_jobs = [ExpertJob(spec(t, ()), (c.seed, t.index, i, 0), 0.0, init_state_index=i)
-                   for t in tasks for i in range(c.oracle_inits)]
-    oracle = run_jobs(run_expert_job, oracle_jobs, c.workers, desc=f"expert oracle {suite}")
-    oracle_done = time.perf_counter()
-
     # Demonstrations from new seeded placements, in waves until each task has enough or runs out of attempts.
     kept = {t.index: {} for t in tasks}
     attempts = {t.index: [] for t in tasks}
@@ -93,33 +89,22 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
                                 env_kwargs={"camera_heights": p.env.render_size, "camera_widths": p.env.render_size,
                                             "controller": "OSC_POSE", "control_freq": 20},
                                 provenance=provenance)
-            results = [r for j, r in zip(oracle_jobs, oracle) if j.env.task_index == t.index]
             per_task[t.name] = {
                 "task_index": t.index,
-                "success_rate": sum(r.success for r in results) / len(results) if results else None,
-                "oracle_episodes": len(results),
-                "oracle_mean_steps": (sum(r.steps for r in results if r.success) /
-                                      max(1, sum(r.success for r in results))),
                 "attempt_success_rate": sum(attempts[t.index]) / max(1, len(attempts[t.index])),
                 "attempts": len(attempts[t.index]),
                 "demos_kept": len(episodes),
                 "frames": int(sum(len(e) for e in episodes)),
-                "oracle_failures": {f"init_{j.init_state_index}": r.reason
-                                    for j, r in zip(oracle_jobs, oracle) if j.env.task_index == t.index and not r.success},
             }
-    rates = [v["success_rate"] for v in per_task.values() if v["success_rate"] is not None]
     write_json(metrics_dir / f"collect_{suite}.json", {
         "suite": suite, "libero_suite": SUITES[suite],
-        "expert_success_rate": sum(rates) / len(rates) if rates else None,
         "attempt_success_rate": sum(sum(a) for a in attempts.values()) / max(1, sum(len(a) for a in attempts.values())),
         "demos": sum(v["demos_kept"] for v in per_task.values()),
         "frames": sum(v["frames"] for v in per_task.values()),
         "workers": c.workers,
         "per_task": per_task,
     })
-    # The issue's collection-time budget is about the demos; the oracle's share is kept apart.
-    write_timing(metrics_dir / f"collect_{suite}.json", time.perf_counter() - started, workers=c.workers,
-                 oracle_s=round(oracle_done - started, 1), demos_s=round(time.perf_counter() - oracle_done, 1))
+    write_timing(metrics_dir / f"collect_{suite}.json", time.perf_counter() - started, workers=c.workers)
     short = [n for n, v in per_task.items() if v["demos_kept"] < c.demos_per_task]
     if short:
         print(f"warning: {len(short)} task(s) below {c.demos_per_task} demos after {c.max_attempts_per_task} "

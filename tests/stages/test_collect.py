@@ -33,17 +33,16 @@ def test_unknown_suite_exits_with_one_line(tmp_path):
 
 
 @pytest.mark.slow
-def test_collect_writes_libero_demos_and_expert_metrics(tmp_path):
+def test_collect_writes_libero_demos_and_attempt_metrics(tmp_path):
     result = run_collect(tmp_path, "tasks: [0]\nenv:\n  image_size: 32\n  render_size: 64\ncollect:\n  demos_per_task: 1\n"
-                                   "  max_attempts_per_task: 3\n  oracle_inits: 1\n  workers: 1\n")
+                                   "  max_attempts_per_task: 3\n  workers: 1\n")
     assert result.returncode == 0, result.stderr[-2000:]
     metrics = json.loads((tmp_path / "metrics" / "collect_spatial.json").read_text())
     (task,) = metrics["per_task"].values()
-    assert task["demos_kept"] == 1 and task["oracle_episodes"] == 1
-    assert 0 <= task["success_rate"] <= 1 and task["frames"] > 0
+    assert task["demos_kept"] == 1 and 1 <= task["attempts"] <= 3
+    assert 0 < task["attempt_success_rate"] <= 1 and task["frames"] > 0
     timing = json.loads((tmp_path / "timings" / "collect_spatial.json").read_text())
-    assert 0 < timing["oracle_s"] and 0 < timing["demos_s"]
-    assert timing["oracle_s"] + timing["demos_s"] <= timing["wall_time_s"] + 0.2
+    assert timing["wall_time_s"] > 0 and timing["workers"] == 1
     (path,) = (tmp_path / "demos" / "spatial").glob("*_demo.hdf5")
     demo = read_demo_file(path)
     assert demo.attrs["mujoco_version"] and demo.attrs["robosuite_version"] == "1.4.0"
