@@ -27,7 +27,7 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 # Stages whose outputs must not be rebuilt by a change of attack.alpha1.
-UPSTREAM = ("collect", "train_base", "finetune", "finetune_openvla", "finetune_pi0")
+UPSTREAM = ("collect", "expert", "train_base", "finetune", "finetune_openvla", "finetune_pi0")
 # Stages whose inputs do not depend on attack.alpha1 (the alpha1 sweep sets its own).
 ALPHA1_FREE = (*UPSTREAM, "evaluate", "evaluate_pi0", "random_patch", "random_patch_pi0", "baseline",
                "evaluate_baseline", "attack_alpha1", "evaluate_alpha1", "attack_alpha1_pi0",
@@ -158,6 +158,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
         params = yaml.safe_load((work / "params.yaml").read_text())
         stages = ran_stages(output)
         assert "report" in stages and any(s.startswith("collect@") for s in stages)
+        assert {f"expert@{suite}" for suite in params["suites"]} <= set(stages), stages
 
         # Every table has our numbers for every suite of the profile.
         tables = markdown_tables((work / "reports/tables.md").read_text())
