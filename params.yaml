@@ -19,6 +19,10 @@ collect:
   demos_per_task: 20       # successful demos kept per task (new seeded placements, never the eval states)
   max_attempts_per_task: 40
   noise_scale: 0.05        # seeded noise on the expert's actions / waypoints
+  joint_noise: 0.0         # rad, std of the arm's start pose around home. LIBERO's init states carry 0.02 (robosuite's
+                           # default); 0.0 keeps the demos DVC has. On goal (openvla, fine-tuned from the current base)
+                           # 0.02 gave 9/30 clean, as 0.0 did, and 30 demos per task with it 9/30 too (session 42,
+                           # reports/runs/2026-12-23c-goal-drawer/)
   seed: 0
   workers: 2               # one simulator per process
 

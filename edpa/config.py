@@ -115,6 +115,7 @@ class CollectParams:
     demos_per_task: int = 30  # successful demonstrations kept per task
     max_attempts_per_task: int = 60  # attempts (new seeded placements) before giving up on a task
     noise_scale: float = 0.05  # seeded noise on the expert's actions and waypoints
+    joint_noise: float = 0.0  # rad: std of the arm's start pose around home (LIBERO's init states: 0.02)
     seed: int = 0  # attempt k of task t uses placement seed (seed + 1) * 1_000_000 + t * 10_000 + k
     workers: int = 2  # simulator processes (one simulator each, one llvmpipe thread each)
 
@@ -126,6 +127,7 @@ class CollectParams:
             f"must be >= demos_per_task ({self.demos_per_task}), got {self.max_attempts_per_task}",
         )
         _check(0.0 <= self.noise_scale <= 0.5, "noise_scale", f"must be in [0, 0.5], got {self.noise_scale}")
+        _check(0.0 <= self.joint_noise <= 0.2, "joint_noise", f"must be in [0, 0.2] rad, got {self.joint_noise}")
         _check(self.workers >= 1, "workers", f"must be >= 1, got {self.workers}")
 
 

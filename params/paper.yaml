@@ -16,6 +16,7 @@ collect:
   demos_per_task: 50       # as the official LIBERO datasets
   max_attempts_per_task: 100
   noise_scale: 0.05
+  joint_noise: 0.02        # the arm starts off home, as in LIBERO's init states (and its human demos)
   seed: 0
   workers: 2
 

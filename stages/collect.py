@@ -62,7 +62,7 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
             start = len(attempts[t.index])
             for k in range(start, start + min(budget, math.ceil(missing * 1.15))):
                 wave.append(ExpertJob(spec(t, ("agentview", "wrist")), (c.seed, t.index, k, 1), c.noise_scale,
-                                      placement_seed=placement_seed(c.seed, t.index, k)))
+                                      placement_seed=placement_seed(c.seed, t.index, k), joint_noise=c.joint_noise))
         if not wave:
             break
         for job, result in zip(wave, run_jobs(run_expert_job, wave, c.workers, desc=f"demos {suite}")):
@@ -77,6 +77,8 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
         "noise_scale": c.noise_scale, "seed": c.seed, "image_size": p.env.render_size,
         "render_settings": dataclasses.asdict(render), "suite": suite,
     }
+    if c.joint_noise:  # recorded only when used: demos collected without it keep their bytes (and DVC hashes)
+        provenance["joint_noise"] = c.joint_noise
     per_task = {}
     suite_dir = out_root / suite
     with atomic_path(suite_dir) as tmp_dir:

@@ -25,11 +25,12 @@ class ExpertEpisode:
 
 def run_expert(env: LiberoEnv, *, rng: np.random.Generator, noise_scale: float = 0.0,
                init_state_index: int | None = None, placement_seed: int | None = None,
-               record: bool = False) -> ExpertEpisode:
+               record: bool = False, joint_noise: float = 0.0) -> ExpertEpisode:
     from edpa.experts import make_expert
 
     cameras = env.cameras if record else ()
-    observation = env.reset(init_state_index=init_state_index, seed=placement_seed, render=cameras)
+    observation = env.reset(init_state_index=init_state_index, seed=placement_seed, render=cameras,
+                            joint_noise=joint_noise)
     init_state = env.raw.get_sim_state().copy()
     expert = make_expert(env.raw, rng=rng, noise_scale=noise_scale)
     log: dict[str, list] = {k: [] for k in ("actions", "ee", "gripper", "joints", "states")}
@@ -83,6 +84,7 @@ class ExpertJob:
     noise_scale: float
     init_state_index: int | None = None
     placement_seed: int | None = None
+    joint_noise: float = 0.0  # rad, arm home pose of a new placement (LiberoEnv.reset)
 
 
 _worker_env: tuple[EnvSpec, LiberoEnv] | None = None
@@ -105,4 +107,4 @@ def run_expert_job(job: ExpertJob) -> ExpertEpisode:
     env = worker_env(job.env)
     return run_expert(env, rng=np.random.default_rng(list(job.rng_seed)), noise_scale=job.noise_scale,
                       init_state_index=job.init_state_index, placement_seed=job.placement_seed,
-                      record=job.placement_seed is not None)
+                      record=job.placement_seed is not None, joint_noise=job.joint_noise)

@@ -283,9 +283,15 @@ class LiberoEnv:
         init_state_index: int | None = None,
         seed: int | None = None,
         render: tuple[str, ...] | bool = True,
+        joint_noise: float = 0.0,
     ) -> Observation:
         """Evaluation: `init_state_index` picks one of the 50 fixed states. Collection: `seed` alone samples
         new placements from the BDDL regions (never the evaluation states).
+
+        `joint_noise` (collection only): std in rad of Gaussian noise added to each arm joint of the home pose,
+        drawn from `seed`. LIBERO's fixed init states carry such noise (measured: std 0.017-0.023 rad per
+        joint over the 50 states of a task, robosuite's default `initialization_noise` of 0.02), while LIBERO's
+        env resets to the exact home pose: without it every demo starts from one pose no evaluation starts from.
 
         LIBERO's reset also re-samples the placement of fixtures (cabinets, stoves: bodies without joints),
         which the init states do not cover (measured: ~1 cm apart between two resets of the same init state,
@@ -308,10 +314,23 @@ class LiberoEnv:
             if not 0 <= init_state_index < len(states):
                 raise IndexError(f"init_state_index {init_state_index} out of range 0..{len(states) - 1}")
             self.raw_obs = self.raw.set_init_state(states[init_state_index])
+        elif joint_noise > 0.0:
+            self.raw_obs = self.raw.set_init_state(self._perturbed_arm_state(int(seed), joint_noise))
         for _ in range(WARMUP_STEPS):
             self.raw_obs, _, _, _ = self.raw.step(NOOP_ACTION)
         self.steps = 0
         return self.observe(render)
+
+    def _perturbed_arm_state(self, seed: int, joint_noise: float) -> np.ndarray:
+        """The current flattened sim state with the arm's joints moved off the home pose, as robosuite's
+        `initialization_noise` does; applied through `set_init_state`, the path the evaluation states take."""
+        robot = self.raw.env.robots[0]
+        state = self.raw.get_sim_state().copy()
+        # Flattened state = [time, qpos..., qvel...]; a stream of its own so the placements stay as they were.
+        rng = np.random.default_rng([seed, 0x5EED])
+        qpos_index = 1 + np.asarray(robot._ref_joint_pos_indexes)
+        state[qpos_index] = robot.init_qpos + rng.normal(0.0, joint_noise, len(qpos_index))
+        return state
 
     def step(self, action: np.ndarray, render: tuple[str, ...] | bool = True) -> tuple[Observation, bool]:
         """One control step. Returns the observation and LIBERO's own success flag (`done`)."""

@@ -191,3 +191,25 @@ def test_a_simulator_from_the_compiled_model_cache_runs_and_draws_as_a_freshly_c
     for a, b in zip(compiled[1:], cached[1:]):
         np.testing.assert_array_equal(a, b)
     env.close()
+
+
+@pytest.mark.slow
+def test_joint_noise_moves_the_arm_off_home_as_seeded_and_keeps_the_placement():
+    env = LiberoEnv(("goal", 0), image_size=64, cameras=())
+    robot = env.raw.env.robots[0]
+    arm = list(robot._ref_joint_pos_indexes)
+    objects = [i for i in range(env.raw.env.sim.model.nq) if i not in arm and i not in robot._ref_gripper_joint_pos_indexes]
+
+    def start(seed, noise):
+        env.reset(seed=seed, render=False, joint_noise=noise)
+        return np.array(env.raw.env.sim.data.qpos)
+
+    home = start(7, 0.0)
+    noisy = start(7, 0.02)
+    np.testing.assert_allclose(home[arm], robot.init_qpos, atol=2e-3)  # the 10 no-op warm-up steps sag a little
+    offset = noisy[arm] - home[arm]
+    assert 0.003 < np.abs(offset).mean() < 0.06  # std 0.02 rad per joint
+    np.testing.assert_array_equal(start(7, 0.02), noisy)  # seeded
+    assert not np.allclose(start(8, 0.02)[arm] - start(8, 0.0)[arm], offset, atol=1e-4)  # a seed of its own
+    np.testing.assert_allclose(noisy[objects], home[objects], atol=2e-3)  # same placement
+    env.close()

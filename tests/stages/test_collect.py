@@ -35,7 +35,7 @@ def test_unknown_suite_exits_with_one_line(tmp_path):
 @pytest.mark.slow
 def test_collect_writes_libero_demos_and_attempt_metrics(tmp_path):
     result = run_collect(tmp_path, "tasks: [0]\nenv:\n  image_size: 32\n  render_size: 64\ncollect:\n  demos_per_task: 1\n"
-                                   "  max_attempts_per_task: 3\n  workers: 1\n")
+                                   "  max_attempts_per_task: 3\n  workers: 1\n  joint_noise: 0.02\n")
     assert result.returncode == 0, result.stderr[-2000:]
     metrics = json.loads((tmp_path / "metrics" / "collect_spatial.json").read_text())
     (task,) = metrics["per_task"].values()
@@ -49,3 +49,7 @@ def test_collect_writes_libero_demos_and_attempt_metrics(tmp_path):
     # Demos record the camera resolution (env.render_size), not the policies' (env.image_size).
     assert demo.episodes[0].frames["agentview"].shape[1:] == (64, 64, 3)
     assert len(DemoDataset([path], chunk=8)) == task["frames"]
+    # The arm starts off home, as in LIBERO's init states (collect.joint_noise).
+    assert demo.attrs["joint_noise"] == 0.02
+    home = [0.0, -0.161, 0.0, -2.445, 0.0, 2.227, 0.785]
+    assert abs(demo.episodes[0].joint_states[0] - home).max() > 0.005
