@@ -300,6 +300,11 @@ class LiberoEnv:
         """
         if init_state_index is None and seed is None:
             raise ValueError("pass init_state_index (evaluation) or seed (new placements)")
+        if joint_noise < 0.0:
+            raise ValueError(f"joint_noise must be >= 0 rad, got {joint_noise}")
+        if joint_noise > 0.0 and init_state_index is not None:
+            # A fixed init state carries its own arm pose; noise on top would make it another state.
+            raise ValueError("joint_noise applies to new placements (seed) only, not to a fixed init state")
         del self.raw.env.object_property_initializers[self._property_initializers_after_construction:]
         self.raw.seed(int(seed if seed is not None else init_state_index))
         # LIBERO's reset rebuilds the simulator; the render context is carried over to it (see

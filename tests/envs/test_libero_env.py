@@ -212,4 +212,8 @@ def test_joint_noise_moves_the_arm_off_home_as_seeded_and_keeps_the_placement():
     np.testing.assert_array_equal(start(7, 0.02), noisy)  # seeded
     assert not np.allclose(start(8, 0.02)[arm] - start(8, 0.0)[arm], offset, atol=1e-4)  # a seed of its own
     np.testing.assert_allclose(noisy[objects], home[objects], atol=2e-3)  # same placement
+    with pytest.raises(ValueError, match="fixed init state"):
+        env.reset(init_state_index=0, render=False, joint_noise=0.02)
+    with pytest.raises(ValueError, match="joint_noise must be >= 0"):
+        env.reset(seed=7, render=False, joint_noise=-0.01)
     env.close()
