@@ -43,6 +43,8 @@ train:
     batch_size: 32         # (reports/runs/2026-12-16e-finetune-recipe/); ~16 min per victim here
     lr: 3.0e-4
     warmup_steps: 50
+    suite_steps:           # as finetune_openvla's: long's 13,956 demo frames got 4.1 passes at 1,800 steps and
+      long: 4300           # openvla_oft solved 0/30 clean long episodes (session 27); 4,300 steps give 9.9 passes
   finetune_openvla:        # openvla's per-suite fine-tune. The one-step arg-max victim: 1800 steps 7/30 clean on spatial,
     steps: 1800            # 5400 9/30 (session 14); the chunked victim with the expected readout: 22/30 at 1800
     batch_size: 32
