@@ -44,7 +44,8 @@ train:
     lr: 3.0e-4
     warmup_steps: 50
     suite_steps:           # as finetune_openvla's: long's 13,956 demo frames got 4.1 passes at 1,800 steps and
-      long: 4300           # openvla_oft solved 0/30 clean long episodes (session 27); 4,300 steps give 9.9 passes
+      long: 4300           # openvla_oft solved 0/30 clean long episodes; 4,300 steps (9.9 passes): 9/30 (session 43,
+                           # reports/runs/2026-12-24-oft-long-budget/)
   finetune_openvla:        # openvla's per-suite fine-tune. The one-step arg-max victim: 1800 steps 7/30 clean on spatial,
     steps: 1800            # 5400 9/30 (session 14); the chunked victim with the expected readout: 22/30 at 1800
     batch_size: 32
