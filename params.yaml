@@ -53,9 +53,10 @@ train:
     warmup_steps: 50
     suite_steps:           # long's 13,956 demo frames got 4.1 passes at 1,800 steps (spatial's 5,887: 9.8) and its
       long: 4300           # victim solved 1/30 clean episodes (session 34); 4,300 steps give it 9.9 passes
-  finetune_all:            # pi0's one fine-tune on every suite: 1800 steps (a quarter of a per-suite victim's samples
-    steps: 7200            # per suite) gave 10/30 clean on spatial; 7200 gave 20/30 (evaluate_pi0@spatial, session
-    batch_size: 32         # 12), in 50.6 min here
+  finetune_all:            # pi0's one fine-tune on every suite (34,872 demo frames). 7,200 steps (6.6 passes) solved
+    steps: 14400           # 13 / 14 / 2 / 4 of 30 clean episodes on spatial / object / goal / long; 14,400 (13.2
+    batch_size: 32         # passes, as the per-suite victims' ~10): 17 / 15 / 8 / 10, goal and long each 6 / 0 paired,
+                           # p = 0.031 (session 44, reports/runs/2026-12-24b-pi0-budget/); 80 min here
     lr: 3.0e-4
     warmup_steps: 50
   seed: 0
