@@ -9,8 +9,8 @@ from collections.abc import Sequence
 
 from edpa.report.summary import ALPHA1_GRID, PATCH_AREA_GRID, SUITES, Cell, Results, average
 
-__all__ = ["ALPHA1_GRID", "PARAMETERS", "PATCH_AREA_GRID", "ablation_cell", "ablation_values", "default_of",
-           "format_value", "has_random_control"]
+__all__ = ["ALPHA1_GRID", "PARAMETERS", "PATCH_AREA_GRID", "ablation_cell", "ablation_values", "common_suites",
+           "default_of", "format_value", "has_random_control"]
 
 PARAMETERS = ("patch_area", "alpha1")
 
@@ -67,6 +67,19 @@ def ablation_cell(results: Results, family: str, parameter: str, value: float,
     cells = results.suite_cells(family, condition, suites=suites, defended=False, adaptive=False,
                                 **{parameter: value})
     return average([cells[s] for s in suites if s in cells])
+
+
+def common_suites(results: Results, family: str, parameter: str,
+                  values: Sequence[float] | None = None) -> tuple[str, ...]:
+    """The suites every EDPA point of ``family``'s slice (over ``values``, default the slice's values) has a cell
+    on. A slice averaged over these compares like with like: the default point has the main tables' four suites,
+    the swept points only the ablation suite, and a mean over more suites would move that point for that reason
+    alone. All suites where the points share none (each point then averages its own)."""
+    if values is None:
+        values = ablation_values(results, parameter, [family])
+    present = [cell for value in values if (cell := ablation_cell(results, family, parameter, value)) is not None]
+    common = tuple(s for s in SUITES if present and all(s in cell.suites for cell in present))
+    return common or tuple(SUITES)
 
 
 def format_value(parameter: str, value: float) -> str:

@@ -24,7 +24,14 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from edpa.io import atomic_path
-from edpa.report.ablation import PARAMETERS, ablation_cell, ablation_values, default_of, has_random_control
+from edpa.report.ablation import (
+    PARAMETERS,
+    ablation_cell,
+    ablation_values,
+    common_suites,
+    default_of,
+    has_random_control,
+)
 from edpa.report.paper_numbers import FAMILY_LABELS
 from edpa.report.summary import FAMILIES, Results, RunSettings
 
@@ -62,23 +69,26 @@ _X_COLUMN = {"patch_area": "patch_area_percent", "alpha1": "alpha1"}
 def ablation_points(rows: Sequence[Mapping], parameter: str, *,
                     settings: RunSettings | None = None) -> list[dict]:
     """One record per ablation value: x, and per family its mean FR in percent, std, episodes and suites
-    (None where the family has no cell). EDPA on the original models, averaged over the suites present."""
+    (None where the family has no cell). EDPA on the original models, averaged over the suites all of the family's
+    points have (``common_suites``)."""
     if parameter not in PARAMETERS:
         raise PlotError(f"parameter must be one of {PARAMETERS}, got {parameter!r}")
     results = Results(rows, settings)
     x_column = _X_COLUMN[parameter]
     records = []
-    for value in ablation_values(results, parameter):
+    values = ablation_values(results, parameter)
+    suites = {family: common_suites(results, family, parameter, values) for family in FAMILIES}
+    for value in values:
         record = {x_column: round(100 * value, 6) if parameter == "patch_area" else value,
                   "default": value == default_of(results, parameter)}
         for family in FAMILIES:
-            cell = ablation_cell(results, family, parameter, value)
+            cell = ablation_cell(results, family, parameter, value, suites[family])
             record[family] = None if cell is None else round(100 * cell.mean, 4)
             record[f"{family}_std"] = None if cell is None else round(100 * cell.std, 4)
             record[f"{family}_episodes"] = None if cell is None else cell.episodes
             record[f"{family}_suites"] = None if cell is None else "/".join(cell.suites)
             if has_random_control(parameter):
-                control = ablation_cell(results, family, parameter, value, condition="random")
+                control = ablation_cell(results, family, parameter, value, suites[family], condition="random")
                 record[f"{family}_random"] = None if control is None else round(100 * control.mean, 4)
                 record[f"{family}_random_std"] = None if control is None else round(100 * control.std, 4)
                 record[f"{family}_random_episodes"] = None if control is None else control.episodes

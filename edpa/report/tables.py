@@ -12,7 +12,14 @@ from pathlib import Path
 
 from edpa.io import atomic_path
 from edpa.report import paper_numbers
-from edpa.report.ablation import ablation_cell, ablation_values, default_of, format_value, has_random_control
+from edpa.report.ablation import (
+    ablation_cell,
+    ablation_values,
+    common_suites,
+    default_of,
+    format_value,
+    has_random_control,
+)
 from edpa.report.claims import (
     NOT_EVALUATED,
     NOT_REPRODUCED,
@@ -250,14 +257,16 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
         if with_random:
             headers.append(f"{FAMILY_LABELS[family]} random, same size")
     rows, suites_seen = [], {f: {} for f in FAMILIES}
-    for value in ablation_values(results, parameter):
+    values = ablation_values(results, parameter)
+    suites = {family: common_suites(results, family, parameter, values) for family in FAMILIES}
+    for value in values:
         details = ["default"] if value == default else []
         pasted = results.settings.pasted_side(value) if parameter == "patch_area" else None
         if pasted is not None:
             details.append(f"{pasted[0]}×{pasted[0]} px")
         row = [format_value(parameter, value) + (f" ({', '.join(details)})" if details else "")]
         for family in FAMILIES:
-            ours = ablation_cell(results, family, parameter, value)
+            ours = ablation_cell(results, family, parameter, value, suites[family])
             if ours is not None:
                 suites_seen[family][value] = ours.suites
             # The paper's figure has no numbers: it has a cell only at its default (its tables' average).
@@ -265,7 +274,8 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
                                    suites=ours.suites if ours is not None else SUITES)
             row += [format_cell(ours), format_paper(theirs, averaged=True)]
             if with_random:
-                row.append(format_cell(ablation_cell(results, family, parameter, value, condition="random")))
+                row.append(format_cell(ablation_cell(results, family, parameter, value, suites[family],
+                                                     condition="random")))
         rows.append(row)
     notes = []
     for family in FAMILIES:
@@ -278,8 +288,8 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
             notes.append(f"{family}: " + "; ".join(f"{format_value(parameter, v)}: {', '.join(s)}"
                                                     for v, s in seen.items()))
     return [f"## Ablation: failure rate vs {name} (paper: `{figure}`, a figure without numbers)", "",
-            (f"EDPA on the original models, {other}; each cell is the mean over the suites the family has "
-            "at that point. The paper's column holds only its default point (the average of its table "
+            (f"EDPA on the original models, {other}; each cell is the mean over the suites every point of "
+            "the family has (the default point too, so that it compares with the sweep). The paper's column holds only its default point (the average of its table "
             "cells). "
             + ("The random column is the control: a random patch of the same size on the same episodes (at "
                "the default size, the main tables' random cells). " if with_random else "")

@@ -27,7 +27,9 @@ def test_patch_size_plot_and_its_csv(tmp_path):
     assert [r["patch_area_percent"] for r in table] == ["2.0", "4.0", "5.0", "8.0", "10.0"]
     assert {"openvla", "openvla_oft", "pi0", "openvla_std", "openvla_episodes"} <= set(table[0])
     assert [r["openvla"] for r in table] == ["50.0", "80.0", "95.0", "97.0", "99.0"]
-    assert table[2]["default"] == "True" and table[2]["openvla_episodes"] == "120"
+    # The default point averages the suites the sweep has (spatial), not the main tables' four.
+    assert table[2]["default"] == "True" and table[2]["openvla_episodes"] == "30"
+    assert {r["openvla_suites"] for r in table} == {"spatial"}
     assert table[0]["pi0"] == ""  # not evaluated: empty, not zero
     # The same points come back to the caller.
     assert records[0]["openvla_episodes"] == 6 and records[0]["pi0"] is None
@@ -39,7 +41,18 @@ def test_alpha1_plot_and_its_json(tmp_path):
     records = json.loads((tmp_path / "alpha1.json").read_text())
     assert [r["alpha1"] for r in records] == [0.0, 0.2, 0.5, 0.8, 1.0]
     assert [r["pi0"] for r in records] == [20.0, 30.0, 35.0, 45.0, 50.0]
-    assert records[3]["pi0_suites"] == "spatial/goal"
+    assert records[3]["pi0_suites"] == "spatial"  # the default has goal too; the sweep only spatial
+
+
+def test_ablation_default_point_is_averaged_over_the_sweeps_suites(tmp_path):
+    # EDPA at the default fails all of goal but half of spatial: a four-suite default point would sit above
+    # a spatial-only sweep for that reason alone.
+    rows = [r for r in synthetic_rows() if not (r["family"] == "pi0" and r["condition"] == "edpa"
+                                               and r["suite"] == "goal")]
+    rows.append(row("pi0", "goal", "edpa", 1.0))
+    records = plot_ablation(rows, "alpha1", tmp_path / "alpha1.png", tmp_path / "alpha1.json")
+    default = next(r for r in records if r["default"])
+    assert default["pi0"] == 45.0 and default["pi0_suites"] == "spatial" and default["pi0_episodes"] == 30
 
 
 def test_ablation_rejects_unknown_parameter_and_data_format(tmp_path):

@@ -78,19 +78,19 @@ def test_thin_cells_are_marked(markdown):
     assert "(n=30)†" not in markdown
 
 
-def test_ablation_tables_average_the_suites_present_and_say_which(markdown):
+def test_ablation_tables_average_the_suites_every_point_has_and_say_which(markdown):
     area = markdown[markdown.index("## Ablation: failure rate vs patch area"):
                     markdown.index("## Ablation: failure rate vs α1")]
     assert [line.split(" | ")[0] for line in lines_starting(area, "| ")[1:]] == [
         "| 2%", "| 4%", "| 5% (default)", "| 8%", "| 10%"]
-    # The default point is the main EDPA cells (four suites); the paper's is its table average.
+    # The default point is the main EDPA cell on the suite the sweep has (spatial), not the four suites' mean;
+    # the paper's is its table average over the same suite.
     default = lines_starting(area, "| 5% (default) |")[0]
-    assert default.startswith("| 5% (default) | 95.0 ± 2.5 (n=120) | 100.0 |")
-    assert ("openvla: 2%: spatial; 4%: spatial; 5%: spatial, object, goal, long; 8%: spatial; 10%: spatial"
-            in area)
+    assert default.startswith("| 5% (default) | 95.0 ± 5.0 (n=30) | 100.0 |")
+    assert "openvla: spatial at every point" in area
     alpha = markdown[markdown.index("## Ablation: failure rate vs α1"):markdown.index("## Claims")]
     assert lines_starting(alpha, "| 0.2 |")[0].endswith("| 30.0 ± 0.0 (n=30) | — |")
-    assert "pi0: 0: spatial; 0.2: spatial; 0.5: spatial; 0.8: spatial, goal; 1: spatial" in alpha
+    assert "pi0: spatial at every point" in alpha
 
 
 def test_pasted_areas_are_read_as_the_nominal_fractions_they_come_from(requirements):
@@ -238,10 +238,10 @@ def test_the_patch_area_table_has_the_same_size_random_control_beside_each_famil
                     markdown.index("## Ablation: failure rate vs α1")]
     header = lines_starting(area, "| Patch area |")[0].split(" | ")
     assert header[1:4] == ["OpenVLA", "OpenVLA (paper)", "OpenVLA random, same size"]
-    # 2%: EDPA 50 vs random 30 on spatial; the default point's control is the main random cells (four suites,
-    # 40%); 4% has no random patch.
+    # 2%: EDPA 50 vs random 30 on spatial; the default point's control is the main random cell on spatial
+    # (40%); 4% has no random patch.
     assert lines_starting(area, "| 2% |")[0].split(" | ")[1:4] == ["50.0 ± 0.0 (n=6)†", "—", "30.0 ± 0.0 (n=30)"]
-    assert lines_starting(area, "| 5% (default) |")[0].split(" | ")[3] == "40.0 ± 2.5 (n=120)"
+    assert lines_starting(area, "| 5% (default) |")[0].split(" | ")[3] == "40.0 ± 5.0 (n=30)"
     assert lines_starting(area, "| 4% |")[0].split(" | ")[3] == "—"
     # The alpha1 table has no random column (a random patch has no alpha1).
     alpha = markdown[markdown.index("## Ablation: failure rate vs α1"):markdown.index("## Claims")]
