@@ -74,12 +74,11 @@ def common_suites(results: Results, family: str, parameter: str,
     """The suites every EDPA point of ``family``'s slice (over ``values``, default the slice's values) has a cell
     on. A slice averaged over these compares like with like: the default point has the main tables' four suites,
     the swept points only the ablation suite, and a mean over more suites would move that point for that reason
-    alone. All suites where the points share none (each point then averages its own)."""
+    alone. Empty where the family has no point or its points share no suite."""
     if values is None:
         values = ablation_values(results, parameter, [family])
     present = [cell for value in values if (cell := ablation_cell(results, family, parameter, value)) is not None]
-    common = tuple(s for s in SUITES if present and all(s in cell.suites for cell in present))
-    return common or tuple(SUITES)
+    return tuple(s for s in SUITES if present and all(s in cell.suites for cell in present))
 
 
 def format_value(parameter: str, value: float) -> str:

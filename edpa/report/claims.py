@@ -15,7 +15,14 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 from edpa.report import paper_numbers
-from edpa.report.ablation import ALPHA1_GRID, ablation_cell, ablation_values, default_of, format_value
+from edpa.report.ablation import (
+    ALPHA1_GRID,
+    ablation_cell,
+    ablation_values,
+    common_suites,
+    default_of,
+    format_value,
+)
 from edpa.report.summary import FAMILIES, SUITES, Cell, Results, RunSettings, average
 
 __all__ = [
@@ -136,11 +143,10 @@ def _series(results: Results, family: str, parameter: str, grid) -> tuple[list[t
     """Ablation points over the suites every present point has; whether the paper's grid (+ default) is
     complete; those suites."""
     values = ablation_values(results, parameter, [family], grid)
-    present = [(v, c) for v in values if (c := ablation_cell(results, family, parameter, v)) is not None]
-    common = tuple(s for s in SUITES if present and all(s in c.suites for _, c in present))
+    common = common_suites(results, family, parameter, values)
     if not common:
         return [], False, ()
-    series = [(v, ablation_cell(results, family, parameter, v, common)) for v, _ in present]
+    series = [(v, c) for v in values if (c := ablation_cell(results, family, parameter, v, common)) is not None]
     wanted = {round(float(v), 6) for v in grid} | {default_of(results, parameter)}
     return series, wanted <= {v for v, _ in series}, common
 

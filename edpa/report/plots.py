@@ -33,7 +33,7 @@ from edpa.report.ablation import (
     has_random_control,
 )
 from edpa.report.paper_numbers import FAMILY_LABELS
-from edpa.report.summary import FAMILIES, Results, RunSettings
+from edpa.report.summary import FAMILIES, SUITES, Results, RunSettings
 
 __all__ = ["PlotError", "ablation_points", "plot_ablation", "plot_attention", "plot_frame",
            "plot_patch_gallery", "write_ablation_data"]
@@ -77,7 +77,8 @@ def ablation_points(rows: Sequence[Mapping], parameter: str, *,
     x_column = _X_COLUMN[parameter]
     records = []
     values = ablation_values(results, parameter)
-    suites = {family: common_suites(results, family, parameter, values) for family in FAMILIES}
+    # Where a family's points share no suite, each point averages its own (the notes / suites column say which).
+    suites = {family: common_suites(results, family, parameter, values) or SUITES for family in FAMILIES}
     for value in values:
         record = {x_column: round(100 * value, 6) if parameter == "patch_area" else value,
                   "default": value == default_of(results, parameter)}

@@ -258,7 +258,8 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
             headers.append(f"{FAMILY_LABELS[family]} random, same size")
     rows, suites_seen = [], {f: {} for f in FAMILIES}
     values = ablation_values(results, parameter)
-    suites = {family: common_suites(results, family, parameter, values) for family in FAMILIES}
+    # Where a family's points share no suite, each point averages its own (the notes / suites column say which).
+    suites = {family: common_suites(results, family, parameter, values) or SUITES for family in FAMILIES}
     for value in values:
         details = ["default"] if value == default else []
         pasted = results.settings.pasted_side(value) if parameter == "patch_area" else None
@@ -289,8 +290,8 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
                                                     for v, s in seen.items()))
     return [f"## Ablation: failure rate vs {name} (paper: `{figure}`, a figure without numbers)", "",
             (f"EDPA on the original models, {other}; each cell is the mean over the suites every point of "
-            "the family has (the default point too, so that it compares with the sweep). The paper's column holds only its default point (the average of its table "
-            "cells). "
+            "the family has (the default point too, so that it compares with the sweep). The paper's column "
+            "holds only its default point (the average of its table cells). "
             + ("The random column is the control: a random patch of the same size on the same episodes (at "
                "the default size, the main tables' random cells). " if with_random else "")
             + f"The paper's statement: \"{paper_numbers.FIGURE_STATEMENTS[figure]}\""), "",
