@@ -168,6 +168,9 @@ def _monotone_claim(results: Results, families: Sequence[str], parameter: str, g
         outcome = ok if (complete or not ok) else None
         outcomes.append(outcome)
         note = "" if complete else ", grid incomplete"
+        # A flat 100% series fails the rule without contradicting the trend: say so, the status stays.
+        if not ok and min(means) >= 1.0 - FLOAT_SLACK:
+            note += ", every point at the 100% ceiling"
         parts.append(f"{family} [{_series_text(series, parameter)}] ({_suites_note(common)}{note}) "
                      f"{_mark(ok)}")
     return _combine(outcomes), "; ".join(parts)

@@ -142,6 +142,22 @@ def test_patch_size_claim_is_decided_once_every_family_has_the_grid():
         claims["larger_patches_fail_more"].evidence)
 
 
+def test_a_series_flat_at_the_ceiling_is_not_reproduced_and_says_why():
+    rows = synthetic_rows()
+    for family, frs in (("openvla_oft", (0.1, 0.2, 0.7, 0.8)), ("pi0", (1.0, 1.0, 1.0, 1.0))):
+        for area, fr in zip((0.02, 0.04, 0.08, 0.10), frs, strict=True):
+            rows.append(row(family, "spatial", "edpa", fr, patch_area=area))
+    for r in rows:
+        if r["family"] == "pi0" and r["condition"] == "edpa" and r["suite"] == "spatial":
+            r["failure_rate_mean"] = 1.0
+    claim = claims_of(rows)["larger_patches_fail_more"]
+    assert claim.status == NOT_REPRODUCED
+    assert "pi0 [2%: 100.0, 4%: 100.0, 5%: 100.0, 8%: 100.0, 10%: 100.0] (spatial, every point at the 100% ceiling) ✗" in (
+        claim.evidence)
+    # A rising series carries no such note.
+    assert "openvla_oft [2%: 10.0, 4%: 20.0, 5%: 60.0, 8%: 70.0, 10%: 80.0] (spatial) ✓" in claim.evidence
+
+
 def test_claims_fail_when_the_data_contradicts_them():
     rows = synthetic_rows()
     for r in rows:
