@@ -55,13 +55,15 @@ def write_history_csv(path, history: list[dict]) -> None:
 def timing_path(metrics_path):
     """Where a stage's wall time goes: reports/timings/... mirroring its reports/metrics/... file.
 
-    Wall times live outside the metrics so that the same params give byte-identical metrics files."""
+    Wall times live outside the metrics so that the same params give byte-identical metrics files. A metrics
+    file outside any `metrics` directory (a run by hand with its own --metrics-dir) gets a `timings/` folder
+    beside it: the stage has done its work by then and must not fail on where the wall time goes."""
     from pathlib import Path
 
     parts = Path(metrics_path).parts
-    if "metrics" not in parts:
-        raise ValueError(f"{metrics_path} is not under a metrics directory")
-    index = len(parts) - 1 - parts[::-1].index("metrics")
+    if "metrics" not in parts[:-1]:
+        return Path(metrics_path).parent / "timings" / Path(metrics_path).name
+    index = len(parts) - 2 - parts[-2::-1].index("metrics")
     return Path(*parts[:index], "timings", *parts[index + 1:])
 
 
