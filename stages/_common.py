@@ -61,9 +61,10 @@ def timing_path(metrics_path):
     from pathlib import Path
 
     parts = Path(metrics_path).parts
-    if "metrics" not in parts[:-1]:
+    directories = [i for i, part in enumerate(parts[:-1]) if part == "metrics"]
+    if not directories:
         return Path(metrics_path).parent / "timings" / Path(metrics_path).name
-    index = len(parts) - 2 - parts[-2::-1].index("metrics")
+    index = directories[-1]  # the innermost metrics directory
     return Path(*parts[:index], "timings", *parts[index + 1:])
 
 

@@ -7,10 +7,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from edpa.report.summary import ALPHA1_GRID, PATCH_AREA_GRID, SUITES, Cell, Results, average
+from edpa.report.summary import ALPHA1_GRID, FAMILIES, PATCH_AREA_GRID, SUITES, Cell, Results, average
 
 __all__ = ["ALPHA1_GRID", "PARAMETERS", "PATCH_AREA_GRID", "ablation_cell", "ablation_values", "common_suites",
-           "default_of", "format_value", "has_random_control"]
+           "default_of", "format_value", "has_random_control", "slice_suites"]
 
 PARAMETERS = ("patch_area", "alpha1")
 
@@ -79,6 +79,12 @@ def common_suites(results: Results, family: str, parameter: str,
         values = ablation_values(results, parameter, [family])
     present = [cell for value in values if (cell := ablation_cell(results, family, parameter, value)) is not None]
     return tuple(s for s in SUITES if present and all(s in cell.suites for cell in present))
+
+
+def slice_suites(results: Results, parameter: str, values: Sequence[float]) -> dict[str, tuple[str, ...]]:
+    """Per family, the suites its table row / plot line averages at every value: ``common_suites``, or where the
+    family's points share no suite, every suite (each point then averages the ones it has, and says which)."""
+    return {family: common_suites(results, family, parameter, values) or SUITES for family in FAMILIES}
 
 
 def format_value(parameter: str, value: float) -> str:

@@ -28,12 +28,12 @@ from edpa.report.ablation import (
     PARAMETERS,
     ablation_cell,
     ablation_values,
-    common_suites,
     default_of,
     has_random_control,
+    slice_suites,
 )
 from edpa.report.paper_numbers import FAMILY_LABELS
-from edpa.report.summary import FAMILIES, SUITES, Results, RunSettings
+from edpa.report.summary import FAMILIES, Results, RunSettings
 
 __all__ = ["PlotError", "ablation_points", "plot_ablation", "plot_attention", "plot_frame",
            "plot_patch_gallery", "write_ablation_data"]
@@ -77,8 +77,7 @@ def ablation_points(rows: Sequence[Mapping], parameter: str, *,
     x_column = _X_COLUMN[parameter]
     records = []
     values = ablation_values(results, parameter)
-    # Where a family's points share no suite, each point averages its own (the notes / suites column say which).
-    suites = {family: common_suites(results, family, parameter, values) or SUITES for family in FAMILIES}
+    suites = slice_suites(results, parameter, values)
     for value in values:
         record = {x_column: round(100 * value, 6) if parameter == "patch_area" else value,
                   "default": value == default_of(results, parameter)}

@@ -15,10 +15,10 @@ from edpa.report import paper_numbers
 from edpa.report.ablation import (
     ablation_cell,
     ablation_values,
-    common_suites,
     default_of,
     format_value,
     has_random_control,
+    slice_suites,
 )
 from edpa.report.claims import (
     NOT_EVALUATED,
@@ -258,8 +258,7 @@ def _ablation_section(results: Results, paper: Results, parameter: str) -> list[
             headers.append(f"{FAMILY_LABELS[family]} random, same size")
     rows, suites_seen = [], {f: {} for f in FAMILIES}
     values = ablation_values(results, parameter)
-    # Where a family's points share no suite, each point averages its own (the notes / suites column say which).
-    suites = {family: common_suites(results, family, parameter, values) or SUITES for family in FAMILIES}
+    suites = slice_suites(results, parameter, values)
     for value in values:
         details = ["default"] if value == default else []
         pasted = results.settings.pasted_side(value) if parameter == "patch_area" else None
