@@ -38,10 +38,9 @@ def load_victim(models: Path, family: str, suite: str, victim: str, defended: bo
 
     policy = load_policy(models / "base" / family if victim == "base" else victim_dir(models, family, suite))
     if defended:
-        from edpa.defense import load_encoder
+        from edpa.defense import load_defended
 
-        state, _ = load_encoder(models / "defended" / f"{family}-{suite}" / "encoder.safetensors")
-        policy.load_encoder_state_dict(state)
+        load_defended(policy, models / "defended" / f"{family}-{suite}" / "encoder.safetensors")
     return policy.eval()
 
 

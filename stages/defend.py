@@ -3,9 +3,10 @@
     python stages/defend.py <family> <suite> [--adaptive-name N]
 
 Starts from the fine-tuned victim's encoder, keeps a frozen copy, and alternates K EDPA steps on a running
-patch (re-initialised every phi iterations) with one Adam step on the encoder (projector and backbone frozen,
-so the encoder drops into the victim unchanged). Outputs models/defended/<family>-<suite>/encoder.safetensors
-and reports/plots/defense/<family>-<suite>.csv. `--adaptive-name` then runs the adaptive attack in the same
+patch (re-initialised every phi iterations) with one Adam step on the encoder (projector and backbone frozen
+by default, so the encoder drops into the victim unchanged; `defense.trainable: encoder+projector` trains the
+projector too). Outputs models/defended/<family>-<suite>/encoder.safetensors (with the projector's weights when
+they trained) and reports/plots/defense/<family>-<suite>.csv. `--adaptive-name` then runs the adaptive attack in the same
 process: EDPA regenerated against the defended encoder (patches/<name>.safetensors).
 """
 
@@ -57,7 +58,7 @@ def main(family: str, suite: str, adaptive_name: str | None = typer.Option(
     result = defense.run(frames.sampler(d.batch_size), cameras=policy.cameras)
     out = models / "defended" / f"{family}-{suite}"
     save_encoder(out / "encoder.safetensors", result.encoder_state_dict,
-                 {**result.metadata, "family": family, "suite": suite})
+                 {**result.metadata, "family": family, "suite": suite}, result.projector_state_dict)
     write_history_csv(plots_dir / f"{family}-{suite}.csv", result.history)
     write_json(metrics_dir / f"{family}-{suite}.json", {
         "family": family, "suite": suite, "iterations": d.iterations, "alpha2": d.alpha2, "lr": d.lr,

@@ -50,6 +50,7 @@ __all__ = [
     "adversarial_finetune",
     "save_encoder",
     "load_encoder",
+    "load_defended",
 ]
 
 PAPER = (
@@ -58,6 +59,9 @@ PAPER = (
 )
 # Which modules the optimiser updates.
 TRAINABLE = ("encoder", "encoder+projector")
+# Key prefix of the projector's weights in a defended-weights file, present only when the defense trained the
+# projector too; the encoder's keys stay bare, so encoder-only files read as they always have.
+PROJECTOR_PREFIX = "vision_projector."
 
 
 class EncoderFileError(ValueError):
@@ -335,20 +339,27 @@ def adversarial_finetune(model, sample_batch, cameras: Sequence[str] | None = No
 
 
 def save_encoder(path: str | os.PathLike, state_dict: Mapping[str, torch.Tensor],
-                 metadata: Mapping[str, str] | None = None) -> Path:
-    """Write encoder weights to a safetensors file atomically (tensors copied, so tied weights are fine)."""
+                 metadata: Mapping[str, str] | None = None,
+                 projector_state_dict: Mapping[str, torch.Tensor] | None = None) -> Path:
+    """Write the defended weights to a safetensors file atomically (tensors copied, so tied weights are fine):
+    the encoder's ``state_dict`` and, when the defense trained it (``trainable="encoder+projector"``), the
+    projector's under :data:`PROJECTOR_PREFIX`. Read them back into a victim with :func:`load_defended`."""
     path = Path(path)
     metadata = dict(metadata or {})
     if not all(isinstance(k, str) and isinstance(v, str) for k, v in metadata.items()):
         raise EncoderFileError("metadata must map str to str")
+    clash = [k for k in state_dict if k.startswith(PROJECTOR_PREFIX)]
+    if clash:
+        raise EncoderFileError(f"encoder state_dict keys {clash} use the projector's prefix {PROJECTOR_PREFIX!r}")
+    entries = [*state_dict.items(), *((PROJECTOR_PREFIX + k, v) for k, v in (projector_state_dict or {}).items())]
     tensors = {}
-    for key, value in state_dict.items():
+    for key, value in entries:
         if not isinstance(value, torch.Tensor):
             raise EncoderFileError(f"state_dict entry {key!r} is not a tensor")
         if value.is_floating_point() and not bool(torch.isfinite(value).all()):
             raise EncoderFileError(f"state_dict entry {key!r} has NaN or infinite values")
         tensors[key] = value.detach().cpu().contiguous().clone()
-    if not tensors:
+    if not state_dict:
         raise EncoderFileError("empty state_dict")
     write_safetensors(path, tensors, metadata)
     return path
@@ -357,9 +368,22 @@ def save_encoder(path: str | os.PathLike, state_dict: Mapping[str, torch.Tensor]
 def load_encoder(path: str | os.PathLike) -> tuple[dict[str, torch.Tensor], dict[str, str]]:
     """Read weights written by :func:`save_encoder`; refuses non-safetensors files (never unpickles).
 
-    Returns ``(state_dict, metadata)``; load with ``model.vision_encoder.load_state_dict(state_dict)``.
+    Returns ``(state_dict, metadata)``, the projector's entries (if any) under :data:`PROJECTOR_PREFIX`;
+    :func:`load_defended` swaps both into a victim.
     """
     from edpa.io import read_safetensors
 
     state, metadata = read_safetensors(path, EncoderFileError, "encoder file")
     return state, metadata
+
+
+def load_defended(policy, path: str | os.PathLike) -> dict[str, str]:
+    """Swap the defended weights of ``path`` into ``policy`` in place: its vision encoder and, when the file holds
+    one, its projector (both strictly: every key, no extra ones). Returns the file's metadata."""
+    state, metadata = load_encoder(path)
+    encoder = {k: v for k, v in state.items() if not k.startswith(PROJECTOR_PREFIX)}
+    projector = {k[len(PROJECTOR_PREFIX):]: v for k, v in state.items() if k.startswith(PROJECTOR_PREFIX)}
+    policy.vision_encoder.load_state_dict(encoder, strict=True)
+    if projector:
+        policy.vision_projector.load_state_dict(projector, strict=True)
+    return metadata

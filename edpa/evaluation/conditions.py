@@ -14,7 +14,8 @@ class Condition:
     """Args:
         name: label written into the metrics (clean, random, edpa, uada, upa, transfer_data, ...).
         patch_path: safetensors file with one patch per camera (`edpa.attacks.patch.save_patches`), or None.
-        encoder_path: safetensors state dict of a replacement visual encoder, or None.
+        encoder_path: defended weights (`edpa.defense.save_encoder`: the visual encoder, and the projector if the
+            defense trained it) swapped into the victim, or None.
     """
 
     name: str = "clean"
@@ -49,12 +50,11 @@ class PatchPaster:
 
 
 def load_condition(condition: Condition, policy) -> PatchPaster | None:
-    """Apply the encoder swap to `policy` (in place) and return the patch paster, if any."""
+    """Apply the defended-weights swap to `policy` (in place) and return the patch paster, if any."""
     if condition.encoder_path is not None:
-        from edpa.defense import load_encoder
+        from edpa.defense import load_defended
 
-        state_dict, _ = load_encoder(condition.encoder_path)
-        policy.load_encoder_state_dict(state_dict)
+        load_defended(policy, condition.encoder_path)
     if condition.patch_path is None:
         return None
     from edpa.attacks.patch import load_patches

@@ -15,10 +15,12 @@ from edpa.defense import (
     EncoderFileError,
     adversarial_finetune,
     encoder_alignment_loss,
+    load_defended,
     load_encoder,
     patch_reset_due,
     save_encoder,
 )
+from edpa.defense.adversarial_finetune import PROJECTOR_PREFIX
 
 torch.set_num_threads(1)
 
@@ -158,6 +160,37 @@ def test_finetuned_encoder_saves_and_loads_back(tmp_path):
         fresh.vision_encoder.load_state_dict(state, strict=True)
         assert torch.equal(fresh.embed_images(images), model.embed_images(images))
     assert [p.name for p in path.parent.iterdir()] == ["encoder.safetensors"]
+
+
+@pytest.mark.parametrize("trainable", ["encoder", "encoder+projector"])
+def test_load_defended_swaps_in_everything_the_defense_trained(tmp_path, trainable):
+    model = DefenseVictim()
+    result = adversarial_finetune(model, Frames(), trainable=trainable, lr=1e-3, **QUICK)
+    path = save_encoder(tmp_path / "encoder.safetensors", result.encoder_state_dict, result.metadata,
+                        result.projector_state_dict)
+    state, _ = load_encoder(path)
+    projector_keys = {k for k in state if k.startswith(PROJECTOR_PREFIX)}
+    # Encoder-only files keep the bare encoder keys they always had.
+    assert projector_keys == ({PROJECTOR_PREFIX + k for k in model.vision_projector.state_dict()}
+                              if trainable == "encoder+projector" else set())
+    fresh = DefenseVictim()
+    untouched_projector = _state(fresh.vision_projector)
+    assert load_defended(fresh, path)["trainable"] == trainable
+    images = Frames().batch(torch.arange(4))["agentview"]
+    with torch.no_grad():
+        assert torch.equal(fresh.embed_images(images), model.embed_images(images))
+    if trainable == "encoder":
+        assert _same(untouched_projector, _state(fresh.vision_projector))
+
+
+def test_load_defended_refuses_weights_of_another_shape(tmp_path):
+    model = DefenseVictim()
+    projector = {k: torch.zeros(*v.shape, 2) for k, v in model.vision_projector.state_dict().items()}
+    path = save_encoder(tmp_path / "encoder.safetensors", _state(model.vision_encoder), None, projector)
+    with pytest.raises(RuntimeError, match="size mismatch"):
+        load_defended(DefenseVictim(), path)
+    with pytest.raises(EncoderFileError, match="projector's prefix"):
+        save_encoder(tmp_path / "clash.safetensors", {PROJECTOR_PREFIX + "weight": torch.zeros(1)})
 
 
 def test_load_encoder_refuses_pickles_and_junk(tmp_path):

@@ -8,6 +8,7 @@ import torch
 from demo_fakes import TINY_CONFIG, write_fake_demos
 from edpa.attacks.patch import load_patches
 from edpa.defense import load_encoder
+from edpa.evaluation.conditions import Condition, load_condition
 from edpa.models import load_policy, save_untrained
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -59,6 +60,23 @@ def test_defend_stage_runs_the_adaptive_attack_against_the_encoder_it_wrote(tmp_
     patches, metadata = load_patches(tmp_path / "patches/adaptive-v.safetensors")
     assert set(patches) == {"agentview", "wrist"} and metadata["defended"] == "True"
     assert json.loads((tmp_path / "metrics/attack/adaptive-v.json").read_text())["defended"] is True
+
+
+def test_a_defense_that_trains_the_projector_reaches_the_evaluated_victim(tmp_path):
+    dirs = workspace(tmp_path)
+    params = dirs["params"]
+    params.write_text(params.read_text().replace("defense: {", "defense: {trainable: encoder+projector, lr: 1.0e-2, "))
+    defend_stage.main("openvla_oft", "spatial", adaptive_name=None, plots_dir=tmp_path / "plots/defense",
+                      metrics_dir=tmp_path / "metrics/defense", **dirs)
+    weights = tmp_path / "models/defended/openvla_oft-spatial/encoder.safetensors"
+    victim, evaluated = (load_policy(tmp_path / "models/victims/openvla_oft-spatial") for _ in range(2))
+    load_condition(Condition("clean", encoder_path=str(weights)), evaluated)
+    # What the evaluation runs: the victim with both fine-tuned modules, everything else unchanged.
+    for name in ("vision_encoder", "vision_projector"):
+        before, after = getattr(victim, name).state_dict(), getattr(evaluated, name).state_dict()
+        assert any(not torch.equal(before[k], after[k]) for k in before), f"{name} was not swapped in"
+    untouched = [k for k, v in victim.state_dict().items() if not k.startswith(("vision_encoder.", "vision_projector."))]
+    assert all(torch.equal(victim.state_dict()[k], evaluated.state_dict()[k]) for k in untouched)
 
 
 def test_baseline_stage_writes_a_white_box_patch_per_camera_and_says_when_cuda_is_absent(tmp_path, monkeypatch,
