@@ -24,7 +24,7 @@ from input_reliance import add_probe_arguments  # benchmarks/ is the script's ow
 
 from edpa.attacks.patch import apply_patch, load_patches, random_top_left
 from edpa.data import DemoDataset, demo_files
-from edpa.defense import load_encoder
+from edpa.defense import load_defended
 from edpa.evaluation.reliance import _first_action
 from edpa.io import write_json
 from edpa.models import load_policy
@@ -92,10 +92,15 @@ def main(argv=None) -> None:
                           chunk=1, image_size=policy.image_size)
     batch = dataset.probe_batch(args.samples, args.seed)
     patch_sets = {str(path): load_patches(path)[0] for path in args.patches}  # read once, used per encoder
-    own = policy.encoder_state_dict()
+    # The victim's own weights of everything a defense may have trained, restored before each swap.
+    own = {"encoder": policy.encoder_state_dict(),
+           "projector": {k: v.detach().clone() for k, v in policy.vision_projector.state_dict().items()}}
     rows = {}
     for encoder in [None, *args.encoders]:
-        policy.load_encoder_state_dict(own if encoder is None else load_encoder(encoder)[0])
+        policy.load_encoder_state_dict(own["encoder"])
+        policy.vision_projector.load_state_dict(own["projector"])
+        if encoder is not None:
+            load_defended(policy, encoder)
         name = "own encoder" if encoder is None else str(encoder)
         rows[name] = {path: patch_action_shift(policy, batch, patches, args.seed)
                       for path, patches in patch_sets.items()}
