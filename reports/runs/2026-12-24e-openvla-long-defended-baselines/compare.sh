@@ -6,7 +6,7 @@ for m in uada upa; do cmp reports/eval/openvla-long-$m.episodes.json reports/eva
 # openvla_oft spatial, EDPA at T = 3,000 against T = 300 and against the random patch.
 for c in edpa random; do cmp reports/eval/openvla_oft-spatial-$c.episodes.json $R/oft-spatial-T3000/eval/openvla_oft-spatial-edpa-T3000.episodes.json; done
 # openvla object / spatial, the defense with the projector trained too, against encoder only and against no defense.
-for s in object spatial; do
+for s in object spatial goal; do
   [ -d $R/$s-encoder-projector/eval ] || continue
   for c in clean-defended edpa-defended edpa-adaptive; do
     cmp reports/eval/openvla-$s-$c.episodes.json $R/$s-encoder-projector/eval/openvla-$s-$c.episodes.json
