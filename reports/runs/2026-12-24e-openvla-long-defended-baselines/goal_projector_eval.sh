@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Session 47: goal_projector.sh's evaluation died without a message after 9 of 90 episodes (15:23 UTC; the process was
-# gone, no traceback, no OOM in dmesg); this reruns its evaluation and comparisons on the defended weights it wrote.
+# Session 47: goal_projector.sh's evaluation stopped after 9 of 90 episodes (15:23 UTC). Its error, "patch file
+# patches/edpa-openvla-goal.safetensors does not exist", sat on tqdm's line and my log filter dropped it; this rerun
+# (goal_projector_eval.log) shows it. The goal EDPA patch is not in this machine's DVC cache: run
+# `dvc repro -s attack@openvla-goal` (its locked hash) before rerunning this.
 set -euo pipefail
 cd /work/main
 export PATH=/work/main/.venv/bin:$PATH OMP_WAIT_POLICY=PASSIVE MUJOCO_GL=egl PYOPENGL_PLATFORM=egl
