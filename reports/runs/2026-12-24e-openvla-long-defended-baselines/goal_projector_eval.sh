@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Session 47: goal_projector.sh's evaluation stopped after 9 of 90 episodes (15:23 UTC). Its error, "patch file
 # patches/edpa-openvla-goal.safetensors does not exist", sat on tqdm's line and my log filter dropped it; this rerun
-# (goal_projector_eval.log) shows it. The goal EDPA patch is not in this machine's DVC cache: run
+# shows it again (its log lost that line to the same filter; goal_patch_check.txt: the file is absent, not in cache). The goal EDPA patch is not in this machine's DVC cache: run
 # `dvc repro -s attack@openvla-goal` (its locked hash) before rerunning this.
 set -euo pipefail
 cd /work/main
