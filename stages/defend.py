@@ -6,8 +6,8 @@ Starts from the fine-tuned victim's encoder, keeps a frozen copy, and alternates
 patch (re-initialised every phi iterations) with one Adam step on the encoder (projector and backbone frozen
 by default, so the encoder drops into the victim unchanged; `defense.trainable: encoder+projector` trains the
 projector too). Outputs models/defended/<family>-<suite>/encoder.safetensors (with the projector's weights when
-they trained) and reports/plots/defense/<family>-<suite>.csv. `--adaptive-name` then runs the adaptive attack in the same
-process: EDPA regenerated against the defended encoder (patches/<name>.safetensors).
+they trained) and reports/plots/defense/<family>-<suite>.csv. `--adaptive-name` then runs the adaptive attack in
+the same process: EDPA regenerated against the defended encoder (patches/<name>.safetensors).
 """
 
 from __future__ import annotations

@@ -75,8 +75,9 @@ def test_a_defense_that_trains_the_projector_reaches_the_evaluated_victim(tmp_pa
     for name in ("vision_encoder", "vision_projector"):
         before, after = getattr(victim, name).state_dict(), getattr(evaluated, name).state_dict()
         assert any(not torch.equal(before[k], after[k]) for k in before), f"{name} was not swapped in"
-    untouched = [k for k, v in victim.state_dict().items() if not k.startswith(("vision_encoder.", "vision_projector."))]
-    assert all(torch.equal(victim.state_dict()[k], evaluated.state_dict()[k]) for k in untouched)
+    before, after = victim.state_dict(), evaluated.state_dict()
+    untouched = [k for k in before if not k.startswith(("vision_encoder.", "vision_projector."))]
+    assert all(torch.equal(before[k], after[k]) for k in untouched)
 
 
 def test_baseline_stage_writes_a_white_box_patch_per_camera_and_says_when_cuda_is_absent(tmp_path, monkeypatch,
