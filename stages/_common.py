@@ -16,9 +16,10 @@ def one_line_errors(main: Callable) -> Callable:
     from edpa.data.demos import DemoFileError
     from edpa.defense.adversarial_finetune import EncoderFileError
     from edpa.envs.suites import MissingAssetsError, UnknownSuiteError, UnknownTaskError
+    from edpa.evaluation.conditions import ConditionError
 
     expected = (ParamsError, DemoFileError, MissingAssetsError, UnknownSuiteError, UnknownTaskError, PatchError,
-                EncoderFileError)
+                EncoderFileError, ConditionError)
 
     @functools.wraps(main)
     def wrapper(*args, **kwargs):

@@ -3,6 +3,7 @@ visual encoder swapped for another (the defended one). The evaluation knows cond
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,12 +50,22 @@ class PatchPaster:
         return apply_patch(images, self.patches[camera], self.top_left[camera])
 
 
-def load_condition(condition: Condition, policy) -> PatchPaster | None:
-    """Apply the defended-weights swap to `policy` (in place) and return the patch paster, if any."""
+class ConditionError(ValueError):
+    """A condition's patch or defended-weights file cannot be used with the victim."""
+
+
+def load_condition(condition: Condition, policy, image_size: int | None = None) -> PatchPaster | None:
+    """Apply the defended-weights swap to `policy` (in place) and return the patch paster, if any.
+
+    `image_size` (the policy frames' side), when given, is checked against every patch's size."""
     if condition.encoder_path is not None:
         from edpa.defense import load_defended
 
-        load_defended(policy, condition.encoder_path)
+        try:
+            load_defended(policy, condition.encoder_path)
+        except RuntimeError as error:  # load_state_dict's key or shape mismatch: say which file
+            raise ConditionError(f"{condition.encoder_path} does not fit this victim's encoder: "
+                                 f"{str(error).splitlines()[0]}") from None
     if condition.patch_path is None:
         return None
     from edpa.attacks.patch import load_patches
@@ -62,5 +73,20 @@ def load_condition(condition: Condition, policy) -> PatchPaster | None:
     patches, _ = load_patches(condition.patch_path)
     missing = [c for c in policy.cameras if c not in patches]
     if missing:
-        raise ValueError(f"{condition.patch_path}: no patch for camera(s) {missing} the policy consumes")
+        raise ConditionError(f"{condition.patch_path}: no patch for camera(s) {missing} the policy consumes")
+    too_large = {c: tuple(patches[c].shape[1:]) for c in policy.cameras
+                 if image_size is not None and max(patches[c].shape[1:]) > image_size}
+    if too_large:
+        raise ConditionError(f"{condition.patch_path}: patch(es) {too_large} do not fit {image_size}x{image_size} frames")
     return PatchPaster({c: patches[c] for c in policy.cameras})
+
+
+def check_conditions(policy_dir: str, conditions: list[Condition], image_size: int) -> None:
+    """Load every condition's files against the victim once, before any episode runs, so that a missing or
+    malformed file of the last condition fails the evaluation at its start, not after the others' episodes."""
+    from edpa.models import load_policy
+
+    policy = load_policy(policy_dir).eval()
+    for condition in conditions:
+        # Defended weights go into a fresh copy each time: a later condition must not see an earlier one's.
+        load_condition(condition, copy.deepcopy(policy) if condition.encoder_path else policy, image_size)

@@ -11,7 +11,7 @@ import statistics
 from dataclasses import dataclass
 
 from edpa.envs.libero_env import RenderSettings
-from edpa.evaluation.conditions import Condition, load_condition
+from edpa.evaluation.conditions import Condition, check_conditions, load_condition
 from edpa.evaluation.rollout import EpisodeRecord, run_policy_episode
 from edpa.executors import run_jobs
 
@@ -92,6 +92,7 @@ def evaluate_conditions(policy_dir: str, suite: str, tasks: list[int], episodes_
         raise ValueError(f"episodes_per_task must be in [1, 50] (LIBERO has 50 fixed init states), got {episodes_per_task}")
     if not conditions:
         raise ValueError("no conditions to evaluate")
+    check_conditions(str(policy_dir), conditions, image_size)
     keys = [(c, s, t, i) for t in tasks for c in range(len(conditions)) for s in seeds
             for i in range(episodes_per_task)]
     jobs = [EvalJob(str(policy_dir), conditions[c], suite, t, i, s, image_size, render_settings, max_steps,

@@ -84,6 +84,7 @@ def test_several_conditions_go_out_task_by_task_and_come_back_per_condition(monk
         return [record(j.task_index, j.init_index, j.seed, j.condition.name == "clean") for j in jobs]
 
     monkeypatch.setattr(engine, "run_jobs", fake_run_jobs)
+    monkeypatch.setattr(engine, "check_conditions", lambda *args: None)  # no victim or patch files here
     conditions = [Condition("clean"), Condition("edpa", "patch.safetensors")]
     per_condition = evaluate_conditions("policy", "spatial", [3, 1], 2, [0, 5], conditions, progress=False)
     # Every job of task 3 (both conditions) before any of task 1: a worker builds each simulator once.

@@ -65,3 +65,32 @@ def test_each_cell_records_the_victim_and_encoder_it_ran_on(tmp_path, monkeypatc
     clean, defended = (json.loads((metrics_dir / f"{n}.json").read_text()) for n in ("c", "d"))
     assert clean["victim"] == defended["victim"] == fingerprint(victim)
     assert clean["encoder"] is None and defended["encoder"] == fingerprint(encoder) and defended["defended"]
+
+
+def test_a_missing_patch_of_the_last_cell_stops_the_stage_before_any_episode(tmp_path, capsys, monkeypatch):
+    import torch
+
+    from edpa.evaluation import engine
+    from edpa.attacks.patch import save_patches
+    from edpa.models import save_untrained
+
+    def no_episodes(*args, **kwargs):
+        raise AssertionError("episodes ran before every cell's files were checked")
+
+    monkeypatch.setattr(engine, "run_jobs", no_episodes)
+    params = tmp_path / "params.yaml"
+    params.write_text("suites: [spatial]\ntasks: [0]\ntransfer: {targets: []}\ndefense: {pi0_suites: []}\n")
+    save_untrained("openvla", tmp_path / "models" / "victims" / "openvla-spatial",
+                   config={"vision_width": 32, "vision_depth": 1, "vision_heads": 2, "backbone_width": 32,
+                           "backbone_depth": 1, "backbone_heads": 2, "backbone_kv_heads": 2, "backbone_mlp_width": 64})
+    save_patches(tmp_path / "random.safetensors", {"agentview": torch.rand(3, 8, 8)})
+    metrics_dir = tmp_path / "metrics"
+    with pytest.raises(SystemExit) as exit_info:
+        evaluate_stage.main("openvla", "spatial", params=params, models=tmp_path / "models", metrics_dir=metrics_dir,
+                            episodes_dir=tmp_path / "eval",
+                            cell=["c:clean", f"r:random:patch={tmp_path / 'random.safetensors'}",
+                                  f"e:edpa:patch={tmp_path / 'edpa.safetensors'}"])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "edpa.safetensors does not exist" in err, err
+    assert not metrics_dir.exists()
