@@ -25,6 +25,7 @@ collect:
                            # reports/runs/2026-12-23c-goal-drawer/)
   seed: 0
   workers: 2               # one simulator per process
+  extra_attempts: 0.15     # a wave asks for ceil(missing * 1.15) attempts per task: fewer waves on 2 workers
 
 expert:                    # stage expert@<suite>: the expert's own success, as an oracle policy (no rendering)
   inits: 50                # on LIBERO's fixed init states 0..inits-1 of every task in `tasks`

@@ -118,9 +118,13 @@ class CollectParams:
     joint_noise: float = 0.0  # rad: std of the arm's start pose around home (LIBERO's init states: 0.02)
     seed: int = 0  # attempt k of task t uses placement seed (seed + 1) * 1_000_000 + t * 10_000 + k
     workers: int = 2  # simulator processes (one simulator each, one llvmpipe thread each)
+    # A wave asks for ceil(missing * (1 + extra_attempts)) attempts per task, so that a failed attempt rarely
+    # costs a whole extra wave; the kept demos do not depend on it (the first successes in placement order).
+    extra_attempts: float = 0.15
 
     def __post_init__(self):
         _check(self.demos_per_task >= 1, "demos_per_task", f"must be >= 1, got {self.demos_per_task}")
+        _check(0.0 <= self.extra_attempts <= 1.0, "extra_attempts", f"must be in [0, 1], got {self.extra_attempts}")
         _check(
             self.max_attempts_per_task >= self.demos_per_task,
             "max_attempts_per_task",

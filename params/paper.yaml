@@ -19,6 +19,7 @@ collect:
   joint_noise: 0.02        # the arm starts off home, as in LIBERO's init states (and its human demos)
   seed: 0
   workers: 2
+  extra_attempts: 0.15     # a wave asks for ceil(missing * 1.15) attempts per task: fewer waves on 2 workers
 
 expert:
   inits: 50

@@ -17,6 +17,7 @@ collect:
   noise_scale: 0.05
   seed: 0
   workers: 1
+  extra_attempts: 0.0  # one demo per task on one worker: an extra attempt would only double the wave
 
 expert:
   inits: 1

@@ -58,9 +58,8 @@ def main(suite: str, params: Path = Path("params.yaml"), out_root: Path = Path("
             budget = c.max_attempts_per_task - len(attempts[t.index])
             if missing <= 0 or budget <= 0:
                 continue
-            # Ask for a few more than missing so a failed attempt rarely costs a whole extra wave.
             start = len(attempts[t.index])
-            for k in range(start, start + min(budget, math.ceil(missing * 1.15))):
+            for k in range(start, start + min(budget, math.ceil(missing * (1 + c.extra_attempts)))):
                 wave.append(ExpertJob(spec(t, ("agentview", "wrist")), (c.seed, t.index, k, 1), c.noise_scale,
                                       placement_seed=placement_seed(c.seed, t.index, k), joint_noise=c.joint_noise))
         if not wave:

@@ -24,6 +24,7 @@ def test_paper_profile_loads():
         ({"suites": ["spatial", "kitchen"]}, "suites: unknown suite 'kitchen'; allowed: spatial, object"),
         ({"collect": {"noise_scale": 2.0}}, "collect.noise_scale: must be in \\[0, 0.5\\]"),
         ({"collect": {"joint_noise": -0.1}}, "collect.joint_noise: must be in \\[0, 0.2\\] rad"),
+        ({"collect": {"extra_attempts": 1.5}}, "collect.extra_attempts: must be in \\[0, 1\\]"),
         ({"tasks": [0, 0]}, "tasks: must be a non-empty list of distinct"),
         ({"train": {"vit_patch_size": 12}}, "train.vit_patch_size: 12 does not divide env.image_size 64"),
         ({"train": {"vit_patch_size": 0}}, "train.vit_patch_size: must be null or >= 1"),

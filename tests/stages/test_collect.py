@@ -35,11 +35,13 @@ def test_unknown_suite_exits_with_one_line(tmp_path):
 @pytest.mark.slow
 def test_collect_writes_libero_demos_and_attempt_metrics(tmp_path):
     result = run_collect(tmp_path, "tasks: [0]\nenv:\n  image_size: 32\n  render_size: 64\ncollect:\n  demos_per_task: 1\n"
-                                   "  max_attempts_per_task: 3\n  workers: 1\n  joint_noise: 0.02\n")
+                                   "  max_attempts_per_task: 3\n  workers: 1\n  joint_noise: 0.02\n  extra_attempts: 0.0\n")
     assert result.returncode == 0, result.stderr[-2000:]
     metrics = json.loads((tmp_path / "metrics" / "collect_spatial.json").read_text())
     (task,) = metrics["per_task"].values()
     assert task["demos_kept"] == 1 and 1 <= task["attempts"] <= 3
+    # No extra attempts: one per wave, so the only success is the last attempt.
+    assert task["attempt_success_rate"] == 1 / task["attempts"]
     assert 0 < task["attempt_success_rate"] <= 1 and task["frames"] > 0
     timing = json.loads((tmp_path / "timings" / "collect_spatial.json").read_text())
     assert timing["wall_time_s"] > 0 and timing["workers"] == 1
