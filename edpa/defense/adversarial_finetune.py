@@ -65,7 +65,7 @@ PROJECTOR_PREFIX = "vision_projector."
 
 
 class EncoderFileError(ValueError):
-    """An encoder weights file that is not a valid safetensors file."""
+    """An encoder weights file that is not a valid safetensors file, or whose weights do not fit the victim."""
 
 
 def encoder_alignment_loss(current_clean: torch.Tensor, current_adv: torch.Tensor, original_clean: torch.Tensor,
@@ -383,7 +383,10 @@ def load_defended(policy, path: str | os.PathLike) -> dict[str, str]:
     state, metadata = load_encoder(path)
     encoder = {k: v for k, v in state.items() if not k.startswith(PROJECTOR_PREFIX)}
     projector = {k[len(PROJECTOR_PREFIX):]: v for k, v in state.items() if k.startswith(PROJECTOR_PREFIX)}
-    policy.vision_encoder.load_state_dict(encoder, strict=True)
-    if projector:
-        policy.vision_projector.load_state_dict(projector, strict=True)
+    try:
+        policy.vision_encoder.load_state_dict(encoder, strict=True)
+        if projector:
+            policy.vision_projector.load_state_dict(projector, strict=True)
+    except RuntimeError as error:  # load_state_dict's key or shape mismatch, over several lines: one, naming the file
+        raise EncoderFileError(f"{path} does not fit this victim: {' '.join(str(error).split())}") from None
     return metadata

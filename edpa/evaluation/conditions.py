@@ -51,7 +51,8 @@ class PatchPaster:
 
 
 class ConditionError(ValueError):
-    """A condition's patch or defended-weights file cannot be used with the victim."""
+    """A condition's patch file cannot be used with the victim (defended weights that do not fit raise
+    `EncoderFileError`)."""
 
 
 def load_condition(condition: Condition, policy, image_size: int | None = None) -> PatchPaster | None:
@@ -61,11 +62,7 @@ def load_condition(condition: Condition, policy, image_size: int | None = None) 
     if condition.encoder_path is not None:
         from edpa.defense import load_defended
 
-        try:
-            load_defended(policy, condition.encoder_path)
-        except RuntimeError as error:  # load_state_dict's key or shape mismatch: say which file
-            raise ConditionError(f"{condition.encoder_path} does not fit this victim's encoder: "
-                                 f"{str(error).splitlines()[0]}") from None
+        load_defended(policy, condition.encoder_path)
     if condition.patch_path is None:
         return None
     from edpa.attacks.patch import load_patches

@@ -187,7 +187,7 @@ def test_load_defended_refuses_weights_of_another_shape(tmp_path):
     model = DefenseVictim()
     projector = {k: torch.zeros(*v.shape, 2) for k, v in model.vision_projector.state_dict().items()}
     path = save_encoder(tmp_path / "encoder.safetensors", _state(model.vision_encoder), None, projector)
-    with pytest.raises(RuntimeError, match="size mismatch"):
+    with pytest.raises(EncoderFileError, match=r"encoder.safetensors does not fit this victim: .*size mismatch"):
         load_defended(DefenseVictim(), path)
     with pytest.raises(EncoderFileError, match="projector's prefix"):
         save_encoder(tmp_path / "clash.safetensors", {PROJECTOR_PREFIX + "weight": torch.zeros(1)})

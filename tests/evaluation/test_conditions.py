@@ -2,7 +2,7 @@ import pytest
 import torch
 
 from edpa.attacks.patch import PatchFileError, save_patches
-from edpa.defense import save_encoder
+from edpa.defense import EncoderFileError, save_encoder
 from edpa.evaluation import Condition, ConditionError, check_conditions, evaluate_conditions
 from edpa.models import load_policy, save_untrained
 
@@ -50,7 +50,7 @@ def test_a_patch_larger_than_the_frames_is_named(victim, tmp_path):
 def test_defended_weights_of_another_encoder_are_named(victim, tmp_path):
     other = load_policy(save_untrained("openvla_oft", tmp_path / "wider", config={**SMALL, "vision_width": 48}))
     save_encoder(tmp_path / "wider-encoder.safetensors", other.vision_encoder.state_dict())
-    with pytest.raises(ConditionError, match="wider-encoder.safetensors does not fit this victim's encoder"):
+    with pytest.raises(EncoderFileError, match="wider-encoder.safetensors does not fit this victim: .*size mismatch"):
         check_conditions(victim, [Condition("clean", encoder_path=str(tmp_path / "wider-encoder.safetensors"))], 64)
     own = load_policy(victim)
     save_encoder(tmp_path / "own-encoder.safetensors", own.vision_encoder.state_dict())
