@@ -65,7 +65,8 @@ PROJECTOR_PREFIX = "vision_projector."
 
 
 class EncoderFileError(ValueError):
-    """An encoder weights file that is not a valid safetensors file, or whose weights do not fit the victim."""
+    """An encoder weights file that is not a valid safetensors file, or whose weights do not fit the
+    victim."""
 
 
 def encoder_alignment_loss(current_clean: torch.Tensor, current_adv: torch.Tensor, original_clean: torch.Tensor,
@@ -387,6 +388,6 @@ def load_defended(policy, path: str | os.PathLike) -> dict[str, str]:
         policy.vision_encoder.load_state_dict(encoder, strict=True)
         if projector:
             policy.vision_projector.load_state_dict(projector, strict=True)
-    except RuntimeError as error:  # load_state_dict's key or shape mismatch, over several lines: one, naming the file
+    except RuntimeError as error:  # load_state_dict's key or shape mismatch, on several lines: one, with the file
         raise EncoderFileError(f"{path} does not fit this victim: {' '.join(str(error).split())}") from None
     return metadata

@@ -74,7 +74,8 @@ def load_condition(condition: Condition, policy, image_size: int | None = None) 
     too_large = {c: tuple(patches[c].shape[1:]) for c in policy.cameras
                  if image_size is not None and max(patches[c].shape[1:]) > image_size}
     if too_large:
-        raise ConditionError(f"{condition.patch_path}: patch(es) {too_large} do not fit {image_size}x{image_size} frames")
+        raise ConditionError(f"{condition.patch_path}: patch(es) {too_large} do not fit "
+                             f"{image_size}x{image_size} frames")
     return PatchPaster({c: patches[c] for c in policy.cameras})
 
 
