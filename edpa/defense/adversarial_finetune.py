@@ -388,6 +388,6 @@ def load_defended(policy, path: str | os.PathLike) -> dict[str, str]:
         policy.vision_encoder.load_state_dict(encoder, strict=True)
         if projector:
             policy.vision_projector.load_state_dict(projector, strict=True)
-    except RuntimeError as error:  # load_state_dict's key or shape mismatch, on several lines: one, with the file
+    except RuntimeError as error:  # a key or shape mismatch, on several lines: one line, naming the file
         raise EncoderFileError(f"{path} does not fit this victim: {' '.join(str(error).split())}") from None
     return metadata
