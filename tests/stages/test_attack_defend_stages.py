@@ -122,3 +122,20 @@ def test_defend_stage_runs_the_family_override_of_the_defense_budget(tmp_path):
     metrics = json.loads((tmp_path / "metrics/openvla_oft-spatial.json").read_text())
     assert (metrics["iterations"], metrics["lr"]) == (3, 1.0)
     assert len((tmp_path / "plots/openvla_oft-spatial.csv").read_text().splitlines()) == 1 + 3  # header + rows
+
+
+def test_attacking_a_defended_victim_with_weights_of_another_encoder_exits_with_one_line(tmp_path, capsys):
+    from edpa.defense import save_encoder
+
+    dirs = workspace(tmp_path)
+    wider = load_policy(save_untrained("openvla_oft", tmp_path / "wider", config={**TINY_CONFIG, "vision_width": 48}))
+    weights = tmp_path / "models/defended/openvla_oft-spatial/encoder.safetensors"
+    weights.parent.mkdir(parents=True)
+    save_encoder(weights, wider.vision_encoder.state_dict())
+    with pytest.raises(SystemExit) as exit_info:
+        attack_stage.main("openvla_oft", "spatial", name="adaptive-v", defended=True, patches=tmp_path / "patches",
+                          plots_dir=tmp_path / "plots", metrics_dir=tmp_path / "metrics", **dirs)
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and f"{weights} does not fit this victim" in err and "size mismatch" in err, err
+    assert not (tmp_path / "patches").exists()
