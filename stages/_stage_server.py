@@ -61,6 +61,44 @@ def warm_numba() -> None:
     transform_utils.mat2quat(np.eye(3))
 
 
+def warm_scene_assets(scenes: list[str]) -> None:
+    """Build each LIBERO scene (`BENCHMARK:TASK`, LIBERO's names: `libero_spatial:0`, `libero_10:3`) once,
+    without a renderer, so that MuJoCo's asset cache holds its decoded textures and processed meshes and every
+    child inherits the cache with the server's memory: a child's first build of such a scene then takes ~1 s
+    instead of ~4 s, and its first reset ~1 s less (measured, spatial and object task 0: 4096 px textures decoded
+    from PNG). The cache returns what a compile computes anyway: frames and rollouts do not change."""
+    import contextlib
+    import io
+
+    import mujoco
+    import numpy as np
+    from libero.libero import benchmark
+    from libero.libero.envs.env_wrapper import ControlEnv
+
+    benchmarks = benchmark.get_benchmark_dict()
+    bddl_files = []
+    for scene in scenes:
+        name, _, index = scene.partition(":")
+        if name not in benchmarks:
+            raise SystemExit(f"stage server: --warm-scene {scene!r}: unknown LIBERO benchmark {name!r}; allowed: "
+                             f"{', '.join(sorted(benchmarks))}")
+        with contextlib.redirect_stdout(io.StringIO()):  # the benchmark prints an [info] line
+            suite = benchmarks[name]()
+        if int(index) >= suite.get_num_tasks():
+            raise SystemExit(f"stage server: --warm-scene {scene!r}: {name} has tasks "
+                             f"0..{suite.get_num_tasks() - 1}")
+        bddl_files.append(suite.get_task_bddl_file_path(int(index)))
+    cache = mujoco.mj_getCache()
+    # Room for every scene's assets (a LIBERO scene's are ~250 MB; MuJoCo's default capacity is 512 MiB).
+    mujoco.mj_setCacheCapacity(cache, max(mujoco.mj_getCacheCapacity(cache), 300_000_000 * len(bddl_files)))
+    state = np.random.get_state()  # LIBERO places the objects with numpy's global generator on construction
+    for bddl in bddl_files:
+        with contextlib.redirect_stdout(io.StringIO()):
+            env = ControlEnv(bddl_file_name=bddl, has_offscreen_renderer=False, use_camera_obs=False)
+        env.close()
+    np.random.set_state(state)
+
+
 def hand_over(module_name: str) -> None:
     """Called first by every stage script with its `__name__`: when a stage server answers at
     `$EDPA_STAGE_SERVER`, it runs this stage and this process exits with the stage's status. Returns (and the
@@ -248,6 +286,8 @@ def run_child(request: dict, fds: list[int]) -> None:
         sys.argv = list(request["argv"])
         sys.path[:] = request["path"]
         random.seed()  # a fresh interpreter seeds `random` from the OS; so does each child
+        if "numpy" in sys.modules:  # and numpy's global generator (which the server's own numpy state would fix)
+            sys.modules["numpy"].random.seed()
         runpy.run_path(sys.argv[0], run_name="__main__")
         code = 0
     except SystemExit as exit_request:
@@ -271,7 +311,7 @@ def run_child(request: dict, fds: list[int]) -> None:
             os._exit(code)
 
 
-def main(address: str) -> None:
+def main(address: str, warm_scenes: tuple[str, ...] = ()) -> None:
     import importlib
     import signal
     import time
@@ -279,10 +319,15 @@ def main(address: str) -> None:
     started = time.perf_counter()
     environment = import_time_env(os.environ)
     simulator = all(os.environ.get(name) for name in SIMULATOR_ENV)
+    if warm_scenes and not simulator:
+        raise SystemExit(f"stage server: --warm-scene needs the simulator preloaded "
+                         f"({'/'.join(SIMULATOR_ENV)} set)")
     for name in PRELOAD + (PRELOAD_SIMULATOR if simulator else ()):
         importlib.import_module(name)
     if simulator:
         warm_numba()
+        if warm_scenes:
+            warm_scene_assets(list(warm_scenes))
     leaked = sorted(m for m in sys.modules if m == "edpa" or m.startswith("edpa."))
     if leaked:  # a preloaded package imported the project's code: a stage could then run stale code
         raise SystemExit(f"stage server: preloading imported {leaked}; refusing to serve")
@@ -294,6 +339,8 @@ def main(address: str) -> None:
     signal.signal(signal.SIGTERM, stop)
     what = "torch, transformers" + (" and the simulator" if simulator
                                     else f" (not the simulator: {'/'.join(SIMULATOR_ENV)} unset)")
+    if warm_scenes:
+        what += f", {len(warm_scenes)} LIBERO scene(s)' assets cached"
     seconds = time.perf_counter() - started
     print(f"stage server ready at {address}: {what} preloaded in {seconds:.1f} s", flush=True)
     try:
@@ -304,7 +351,21 @@ def main(address: str) -> None:
         server.close()
 
 
+USAGE = "usage: python stages/_stage_server.py SOCKET_PATH [--warm-scene BENCHMARK:TASK ...]"
+
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        raise SystemExit("usage: python stages/_stage_server.py SOCKET_PATH")
-    main(sys.argv[1])
+    arguments = sys.argv[1:]
+    if not arguments or arguments[0].startswith("-"):
+        raise SystemExit(USAGE)
+    socket_path, rest = arguments[0], arguments[1:]
+    scenes = []
+    while rest:
+        if rest[0] != "--warm-scene" or len(rest) < 2:
+            raise SystemExit(USAGE)
+        name, _, index = rest[1].partition(":")
+        if not name or not index.isdigit():
+            raise SystemExit(f"stage server: --warm-scene {rest[1]!r}: expected BENCHMARK:TASK "
+                             "(e.g. libero_spatial:0)")
+        scenes.append(rest[1])
+        rest = rest[2:]
+    main(socket_path, tuple(scenes))

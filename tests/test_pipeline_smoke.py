@@ -24,6 +24,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from edpa.envs.suites import SUITES
+
 REPO = Path(__file__).resolve().parents[1]
 VENV_BIN = Path(sys.executable).parent
 # Stages whose outputs must not be rebuilt by a change of attack.alpha1.
@@ -118,9 +120,13 @@ def unfilled_cells(tables, params: dict) -> list[str]:
 
 @contextlib.contextmanager
 def stage_server(work: Path):
-    """A stage server for the copy (started from the copy, with the stages' environment); yields its socket."""
+    """A stage server for the copy (started from the copy, with the stages' environment), with the profile's
+    LIBERO scenes in its asset cache; yields its socket."""
+    params = yaml.safe_load((work / "params.yaml").read_text())
+    scenes = [arg for suite in params["suites"] for task in params["tasks"]
+              for arg in ("--warm-scene", f"{SUITES[suite]}:{task}")]
     address = str(work.parent / "stages.sock")
-    server = subprocess.Popen([sys.executable, "stages/_stage_server.py", address], cwd=work,
+    server = subprocess.Popen([sys.executable, "stages/_stage_server.py", address, *scenes], cwd=work,
                               env=stage_env(work), stdout=subprocess.PIPE, text=True)
     try:
         ready = server.stdout.readline()

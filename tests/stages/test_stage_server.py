@@ -139,3 +139,75 @@ def test_warm_numba_loads_a_robosuite_kernel_in_the_server_so_children_inherit_i
     """)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True)
     assert out.stdout.split() == ["0", "1"]
+
+
+SCENE_SCRIPT = textwrap.dedent(f"""
+    import sys
+    sys.path.insert(0, {str(STAGES)!r})
+    import _stage_server
+    _stage_server.hand_over(__name__)
+    import hashlib
+    import mujoco
+    import numpy as np
+    from edpa.envs import LiberoEnv
+    env = LiberoEnv(("spatial", 0), image_size=32)
+    obs = env.reset(init_state_index=0, seed=0)
+    for _ in range(3):
+        obs, _ = env.step(np.array([0.2, 0.0, -0.1, 0.0, 0.0, 0.0, -1.0]))
+    digest = hashlib.sha256()
+    for camera in sorted(obs.images):
+        digest.update(np.ascontiguousarray(obs.images[camera]).tobytes())
+    digest.update(env.raw.env.sim.data.qpos.tobytes())
+    print("served", sys.modules.get("_stage_server") is not None and bool(__import__("os").environ.get(
+        "EDPA_STAGE_SERVER_CHILD")), "cached MB", round(mujoco.mj_getCacheSize(mujoco.mj_getCache()) / 1e6))
+    print("digest", digest.hexdigest())
+""")
+
+
+@pytest.mark.slow
+def test_warm_scene_cache_is_inherited_and_changes_no_frame_or_state(tmp_path):
+    gl = {"MUJOCO_GL": "egl", "PYOPENGL_PLATFORM": "egl"}
+    env = {**os.environ, **gl}
+    env.pop("EDPA_STAGE_SERVER", None)
+    script = tmp_path / "scene.py"
+    script.write_text(SCENE_SCRIPT)
+    plain = subprocess.run([sys.executable, str(script)], env=env, capture_output=True, text=True, timeout=300,
+                           check=False)
+    assert plain.returncode == 0, plain.stderr
+    address = str(tmp_path / "warm.sock")
+    process = subprocess.Popen([sys.executable, str(STAGES / "_stage_server.py"), address,
+                                "--warm-scene", "libero_spatial:0"], env=env, stdout=subprocess.PIPE, text=True)
+    try:
+        assert "1 LIBERO scene(s)' assets cached" in process.stdout.readline()
+        served = subprocess.run([sys.executable, str(script)], env={**env, "EDPA_STAGE_SERVER": address},
+                                capture_output=True, text=True, timeout=300, check=False)
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
+    assert served.returncode == 0, served.stderr
+    plain_lines, served_lines = plain.stdout.splitlines(), served.stdout.splitlines()
+    assert plain_lines[0].startswith("served False")
+    # The child started with the server's cache (the scene's textures and meshes, hundreds of MB).
+    assert served_lines[0].startswith("served True") and int(served_lines[0].split()[-1]) > 100
+    assert served_lines[1] == plain_lines[1]
+
+
+@pytest.mark.parametrize("scene, message", [("libero_spatal:0", "unknown LIBERO benchmark 'libero_spatal'"),
+                                            ("libero_spatial:99", "libero_spatial has tasks 0..9"),
+                                            ("libero_spatial", "expected BENCHMARK:TASK (e.g.")])
+def test_bad_warm_scene_exits_with_one_line(tmp_path, scene, message):
+    env = {**os.environ, "MUJOCO_GL": "egl", "PYOPENGL_PLATFORM": "egl"}
+    result = subprocess.run([sys.executable, str(STAGES / "_stage_server.py"), str(tmp_path / "s.sock"),
+                             "--warm-scene", scene], env=env, capture_output=True, text=True, timeout=300,
+                            check=False)
+    assert result.returncode != 0
+    assert result.stderr.strip().splitlines()[-1].startswith(f"stage server: --warm-scene {scene!r}: ")
+    assert message in result.stderr
+
+
+def test_warm_scene_without_the_simulator_is_refused(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
+    result = subprocess.run([sys.executable, str(STAGES / "_stage_server.py"), str(tmp_path / "s.sock"),
+                             "--warm-scene", "libero_spatial:0"], env=env, capture_output=True, text=True,
+                            timeout=300, check=False)
+    assert result.returncode != 0 and "--warm-scene needs the simulator preloaded" in result.stderr
