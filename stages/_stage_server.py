@@ -1,6 +1,6 @@
 """A stage server: runs stage scripts in processes forked from one that has already imported torch & co.
 
-    python stages/_stage_server.py /tmp/edpa-stages.sock &        # serves until SIGTERM / SIGINT
+    python stages/_stage_server.py /tmp/edpa-stages.sock [--warm-scene libero_spatial:0 ...] &   # until SIGTERM
     EDPA_STAGE_SERVER=/tmp/edpa-stages.sock dvc repro
 
 Why: every DVC stage is a new Python process, and importing torch and transformers costs ~5 s of it
