@@ -61,12 +61,21 @@ def warm_numba() -> None:
     transform_utils.mat2quat(np.eye(3))
 
 
-def warm_scene_assets(scenes: list[str]) -> None:
-    """Build each LIBERO scene (`BENCHMARK:TASK`, LIBERO's names: `libero_spatial:0`, `libero_10:3`) once,
-    without a renderer, so that MuJoCo's asset cache holds its decoded textures and processed meshes and every
-    child inherits the cache with the server's memory: a child's first build of such a scene then takes ~1 s
-    instead of ~4 s, and its first reset ~1 s less (measured, spatial and object task 0: 4096 px textures decoded
-    from PNG). The cache returns what a compile computes anyway: frames and rollouts do not change."""
+def parse_scene(spec: str) -> tuple[str, int]:
+    """`BENCHMARK:TASK` (LIBERO's names: `libero_spatial:0`, `libero_10:3`) -> (benchmark, task index); checked
+    before anything is preloaded, so that a typo costs no seconds."""
+    name, _, index = spec.partition(":")
+    if not name or not index.isdigit():
+        raise SystemExit(f"stage server: --warm-scene {spec!r}: expected BENCHMARK:TASK (e.g. libero_spatial:0)")
+    return name, int(index)
+
+
+def warm_scene_assets(scenes: list[tuple[str, int]]) -> None:
+    """Build each LIBERO scene ((benchmark, task index), as `parse_scene` gives them) once, without a renderer,
+    so that MuJoCo's asset cache holds its decoded textures and processed meshes and every child inherits the
+    cache with the server's memory: a child's first build of such a scene then takes ~1 s instead of ~4 s, and
+    its first reset ~1 s less (measured, spatial and object task 0: 4096 px textures decoded from PNG). The
+    cache returns what a compile computes anyway: frames and rollouts do not change."""
     import contextlib
     import io
 
@@ -77,17 +86,17 @@ def warm_scene_assets(scenes: list[str]) -> None:
 
     benchmarks = benchmark.get_benchmark_dict()
     bddl_files = []
-    for scene in scenes:
-        name, _, index = scene.partition(":")
+    for name, index in scenes:
+        spec = f"{name}:{index}"
         if name not in benchmarks:
-            raise SystemExit(f"stage server: --warm-scene {scene!r}: unknown LIBERO benchmark {name!r}; allowed: "
+            raise SystemExit(f"stage server: --warm-scene {spec!r}: unknown LIBERO benchmark {name!r}; allowed: "
                              f"{', '.join(sorted(benchmarks))}")
         with contextlib.redirect_stdout(io.StringIO()):  # the benchmark prints an [info] line
             suite = benchmarks[name]()
-        if int(index) >= suite.get_num_tasks():
-            raise SystemExit(f"stage server: --warm-scene {scene!r}: {name} has tasks "
+        if index >= suite.get_num_tasks():
+            raise SystemExit(f"stage server: --warm-scene {spec!r}: {name} has tasks "
                              f"0..{suite.get_num_tasks() - 1}")
-        bddl_files.append(suite.get_task_bddl_file_path(int(index)))
+        bddl_files.append(suite.get_task_bddl_file_path(index))
     cache = mujoco.mj_getCache()
     # Room for every scene's assets (a LIBERO scene's are ~250 MB; MuJoCo's default capacity is 512 MiB).
     mujoco.mj_setCacheCapacity(cache, max(mujoco.mj_getCacheCapacity(cache), 300_000_000 * len(bddl_files)))
@@ -311,7 +320,7 @@ def run_child(request: dict, fds: list[int]) -> None:
             os._exit(code)
 
 
-def main(address: str, warm_scenes: tuple[str, ...] = ()) -> None:
+def main(address: str, warm_scenes: tuple[tuple[str, int], ...] = ()) -> None:
     import importlib
     import signal
     import time
@@ -362,10 +371,6 @@ if __name__ == "__main__":
     while rest:
         if rest[0] != "--warm-scene" or len(rest) < 2:
             raise SystemExit(USAGE)
-        name, _, index = rest[1].partition(":")
-        if not name or not index.isdigit():
-            raise SystemExit(f"stage server: --warm-scene {rest[1]!r}: expected BENCHMARK:TASK "
-                             "(e.g. libero_spatial:0)")
-        scenes.append(rest[1])
+        scenes.append(parse_scene(rest[1]))
         rest = rest[2:]
     main(socket_path, tuple(scenes))

@@ -147,6 +147,7 @@ SCENE_SCRIPT = textwrap.dedent(f"""
     import _stage_server
     _stage_server.hand_over(__name__)
     import hashlib
+    import os
     import mujoco
     import numpy as np
     from edpa.envs import LiberoEnv
@@ -158,8 +159,8 @@ SCENE_SCRIPT = textwrap.dedent(f"""
     for camera in sorted(obs.images):
         digest.update(np.ascontiguousarray(obs.images[camera]).tobytes())
     digest.update(env.raw.env.sim.data.qpos.tobytes())
-    print("served", sys.modules.get("_stage_server") is not None and bool(__import__("os").environ.get(
-        "EDPA_STAGE_SERVER_CHILD")), "cached MB", round(mujoco.mj_getCacheSize(mujoco.mj_getCache()) / 1e6))
+    print("served", bool(os.environ.get("EDPA_STAGE_SERVER_CHILD")),
+          "cached MB", round(mujoco.mj_getCacheSize(mujoco.mj_getCache()) / 1e6))
     print("digest", digest.hexdigest())
 """)
 
