@@ -321,6 +321,7 @@ def run_child(request: dict, fds: list[int]) -> None:
 
 
 def main(address: str, warm_scenes: tuple[tuple[str, int], ...] = ()) -> None:
+    import gc
     import importlib
     import signal
     import time
@@ -340,6 +341,11 @@ def main(address: str, warm_scenes: tuple[tuple[str, int], ...] = ()) -> None:
     leaked = sorted(m for m in sys.modules if m == "edpa" or m.startswith("edpa."))
     if leaked:  # a preloaded package imported the project's code: a stage could then run stale code
         raise SystemExit(f"stage server: preloading imported {leaked}; refusing to serve")
+    # Every full collection in a child would otherwise walk the ~450k objects preloaded here (0.18-0.25 s
+    # each; robosuite's MjSim.free() runs one on every LIBERO reset and close) and write to their pages,
+    # which the child then copies. Frozen after the warm-up's garbage (its scenes' models) is collected.
+    gc.collect()
+    gc.freeze()
     server = StageServer(address, environment)
 
     def stop(signum, _frame):

@@ -108,24 +108,59 @@ def _asset_signature(model) -> tuple:
             raw.vis.global_.offheight)
 
 
+def _restore_model(model, pristine) -> None:
+    """Overwrite, in place, every field a Python caller can write (all arrays, the option, visual and
+    statistic structs) with the pristine model's: the model's bytes then equal the pristine's (checked
+    with MuJoCo's binary format, tests/envs/test_libero_env.py). Fields the bindings do not expose cannot
+    have been edited. Both models must come from one XML."""
+    for name in dir(pristine):
+        if not name.startswith("_"):
+            value = getattr(pristine, name)
+            if isinstance(value, np.ndarray):
+                getattr(model, name)[...] = value
+    for name in ("opt", "vis", "stat"):
+        _restore_struct(getattr(model, name), getattr(pristine, name))
+
+
+def _restore_struct(struct, pristine) -> None:
+    for name in dir(pristine):
+        if name.startswith("_"):
+            continue
+        value = getattr(pristine, name)
+        if callable(value):
+            continue
+        if isinstance(value, np.ndarray):
+            getattr(struct, name)[...] = value
+        elif isinstance(value, (bool, int, float)):
+            setattr(struct, name, value)
+        else:  # a nested struct (vis.global_, vis.quality, ...)
+            _restore_struct(getattr(struct, name), value)
+
+
 class CompiledModelCache:
     """MuJoCo models compiled from XML, by the XML's hash. LIBERO's hard reset recompiles the whole scene
     from XML (meshes included, ~1.5 s) on every episode, and a task compiles to the same XML whatever the
     init state or seed (fixtures are placed after the compile): one compile per task and process serves.
 
-    A hit hands out a copy of the model as it was compiled (robosuite and the render settings edit the
-    model they get), so a simulator built from the cache starts from the bytes a compile gives: rollouts and
-    frames do not change (tests/envs/test_libero_env.py). `capacity` bounds the models kept per process (a
-    libero_10 scene holds ~90 MB of textures); 0 turns the cache off.
+    A hit hands out the model as it was compiled (robosuite and the render settings edit the model they
+    get), so a simulator built from the cache starts from the bytes a compile gives: rollouts and frames do
+    not change (tests/envs/test_libero_env.py). That is a copy of the kept model, or, when the caller hands
+    back a model this cache issued for the same XML that it no longer uses (`recycle`: the simulator a hard
+    reset replaces), that model restored in place: a copy of a scene allocates and fills ~270 MB (spatial
+    task 0; 0.24-0.47 s), a restore overwrites ~0.1 MB of editable fields and refills the rest (0.03 s).
+    `capacity` bounds the models kept per process (a libero_10 scene holds ~90 MB of textures); 0 turns the
+    cache off.
     """
 
     def __init__(self, capacity: int = 4):
         self.capacity = capacity
         self._models: collections.OrderedDict[bytes, object] = collections.OrderedDict()
+        self._issued: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # model handed out -> its key
         self.hits = 0
         self.misses = 0
+        self.restores = 0
 
-    def model(self, xml: str):
+    def model(self, xml: str, recycle=None):
         import mujoco
 
         key = hashlib.sha256(xml.encode()).digest()
@@ -133,25 +168,35 @@ class CompiledModelCache:
         if compiled is not None:
             self._models.move_to_end(key)
             self.hits += 1
-            return copy.deepcopy(compiled)
+            if recycle is not None and self._issued.get(recycle) == key:
+                _restore_model(recycle, compiled)
+                self.restores += 1
+                return recycle
+            return self._issue(copy.deepcopy(compiled), key)
         self.misses += 1
         compiled = mujoco.MjModel.from_xml_string(xml)
         if self.capacity > 0:
             self._models[key] = copy.deepcopy(compiled)
             while len(self._models) > self.capacity:
                 self._models.popitem(last=False)
-        return compiled
+        return self._issue(compiled, key)
+
+    def _issue(self, model, key: bytes):
+        self._issued[model] = key
+        return model
 
     def clear(self) -> None:
         self._models.clear()
+        self._issued.clear()
 
     @contextlib.contextmanager
-    def compiling(self):
-        """Within the block, robosuite's `MjSim.from_xml_string` compiles through this cache."""
+    def compiling(self, recycle=None):
+        """Within the block, robosuite's `MjSim.from_xml_string` compiles through this cache; `recycle`: a
+        model the caller's previous simulator used and nothing uses any more (see `model`)."""
         from robosuite.utils.binding_utils import MjSim
 
         original = MjSim.__dict__["from_xml_string"]
-        MjSim.from_xml_string = classmethod(lambda cls, xml: cls(self.model(xml)))
+        MjSim.from_xml_string = classmethod(lambda cls, xml: cls(self.model(xml, recycle)))
         try:
             yield
         finally:
@@ -254,6 +299,7 @@ class LiberoEnv:
         self._property_initializers_after_construction = len(self.raw.env.object_property_initializers)
         self._configured_context = None
         self._carried_context = None
+        self._outgoing_model = None
         self._context_assets: tuple | None = None  # `_asset_signature` of the model the context was carried to
         if self.cameras:
             self.raw.env.has_offscreen_renderer = True
@@ -310,6 +356,8 @@ class LiberoEnv:
         # LIBERO's reset rebuilds the simulator; the render context is carried over to it (see
         # `_wrap_simulator_rebuilds`).
         self._carried_context = self._render_context()
+        # The simulator this reset replaces: its model can be restored for the new one (`CompiledModelCache`).
+        self._outgoing_model = self.raw.env.sim.model._model
         self.raw_obs = self.raw.reset()
         if self._render_context() is not None:
             _live_envs.add(self)
@@ -390,7 +438,8 @@ class LiberoEnv:
         def rebuild_simulator(xml_string=None):
             # robosuite has destroyed the old simulator by now; `reset` kept its context.
             previous, self._carried_context = self._carried_context, None
-            with _COMPILED_MODELS.compiling():
+            outgoing, self._outgoing_model = self._outgoing_model, None
+            with _COMPILED_MODELS.compiling(recycle=outgoing):
                 initialize_sim(xml_string)
             if previous is not None:
                 self._rebind_render_context(previous, env.sim)

@@ -175,6 +175,7 @@ def test_a_simulator_from_the_compiled_model_cache_runs_and_draws_as_a_freshly_c
         return frames, np.array(sim.data.qpos), np.array(sim.data.qvel), np.array(sim.model.body_pos)
 
     _COMPILED_MODELS.clear()
+    _COMPILED_MODELS.restores = 0
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(_COMPILED_MODELS, "capacity", 0)  # off: every reset compiles the XML
         plain = LiberoEnv(("spatial", 4), image_size=64, cameras=("agentview",))
@@ -184,12 +185,46 @@ def test_a_simulator_from_the_compiled_model_cache_runs_and_draws_as_a_freshly_c
     misses, hits = _COMPILED_MODELS.misses, _COMPILED_MODELS.hits
     env.reset(init_state_index=2)  # another init state first (its own fixture placement)
     cached = episode(env)
-    # A task's XML does not depend on the init state: neither reset compiled anything.
+    # A task's XML does not depend on the init state: neither reset compiled anything, and each restored the
+    # model its predecessor had used instead of copying the kept one.
     assert (_COMPILED_MODELS.misses, _COMPILED_MODELS.hits) == (misses, hits + 2)
+    assert _COMPILED_MODELS.restores == 2
     for a, b in zip(compiled[0], cached[0]):
         np.testing.assert_array_equal(a, b)
     for a, b in zip(compiled[1:], cached[1:]):
         np.testing.assert_array_equal(a, b)
+    env.close()
+
+
+@pytest.mark.slow
+def test_a_recycled_model_is_restored_to_the_bytes_of_the_compile():
+    import mujoco
+
+    from edpa.envs.libero_env import _COMPILED_MODELS
+
+    def model_bytes(model) -> np.ndarray:
+        buffer = np.empty(mujoco.mj_sizeModel(model), np.uint8)
+        mujoco.mj_saveModel(model, None, buffer)
+        return buffer
+
+    compiled_xml = []
+    compile_through_cache = _COMPILED_MODELS.model
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(_COMPILED_MODELS, "model", lambda xml, recycle=None: (
+            compiled_xml.append(xml), compile_through_cache(xml, recycle))[1])
+        env = LiberoEnv(("spatial", 4), image_size=64, cameras=("agentview",))
+        env.reset(init_state_index=3)
+        for action in np.random.default_rng(0).uniform(-0.5, 0.5, size=(4, 7)):
+            env.step(action)
+    used = env.raw.env.sim.model._model
+    fresh = model_bytes(mujoco.MjModel.from_xml_string(compiled_xml[-1]))
+    # The reset's placement and the render settings edited the model the episode ran on.
+    assert (model_bytes(used) != fresh).any()
+    assert _COMPILED_MODELS.model(compiled_xml[-1], recycle=used) is used
+    np.testing.assert_array_equal(model_bytes(used), fresh)
+    # A model the cache did not issue is never restored: it gets a copy.
+    stranger = mujoco.MjModel.from_xml_string(compiled_xml[-1])
+    assert _COMPILED_MODELS.model(compiled_xml[-1], recycle=stranger) is not stranger
     env.close()
 
 

@@ -17,8 +17,9 @@ SCRIPT = textwrap.dedent(f"""
     sys.path.insert(0, {str(STAGES)!r})
     import _stage_server
     _stage_server.hand_over(__name__)
-    import os, time
+    import gc, os, time
     print("cwd", os.getcwd())
+    print("frozen objects", gc.get_freeze_count())
     print("argv", sys.argv[1:])
     print("child", os.environ.get("EDPA_STAGE_SERVER_CHILD"), "var", os.environ.get("STAGE_TEST_VAR"))
     print("torch preloaded", "torch" in sys.modules)
@@ -63,6 +64,8 @@ def test_served_stage_sees_its_own_cwd_argv_env_and_exit_status(server, tmp_path
     assert "child 1 var x" in result.stdout  # ran in the server's child, with the client's environment
     assert "torch preloaded True" in result.stdout
     assert "to stderr" in result.stderr
+    # The preloaded objects are out of the collector's reach (a full collection would walk them all).
+    assert int(result.stdout.split("frozen objects ")[1].split()[0]) > 100_000
 
 
 def test_served_stage_exception_gives_traceback_and_status_1(server, tmp_path):
