@@ -42,6 +42,10 @@ def time_libero_default(task, image_size: int, actions: np.ndarray) -> tuple[flo
         env = OffScreenRenderEnv(
             bddl_file_name=str(task.bddl_path), camera_heights=image_size, camera_widths=image_size
         )
+    # Seeded as our wrapper seeds init state 0: LIBERO's reset places the fixtures (which the init states do
+    # not cover) from the global generator, so unseeded the pixel change below varied between runs (6.06 vs
+    # 5.54/255 in two runs of one commit, session 50).
+    env.seed(0)
     env.reset()
     env.set_init_state(np.load(task.init_states_path)["states"][0])
     states, frames = [], []
