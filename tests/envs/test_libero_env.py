@@ -209,9 +209,13 @@ def test_a_recycled_model_is_restored_to_the_bytes_of_the_compile():
 
     compiled_xml = []
     compile_through_cache = _COMPILED_MODELS.model
+
+    def recording_compile(xml, recycle=None):
+        compiled_xml.append(xml)
+        return compile_through_cache(xml, recycle)
+
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(_COMPILED_MODELS, "model", lambda xml, recycle=None: (
-            compiled_xml.append(xml), compile_through_cache(xml, recycle))[1])
+        patch.setattr(_COMPILED_MODELS, "model", recording_compile)
         env = LiberoEnv(("spatial", 4), image_size=64, cameras=("agentview",))
         env.reset(init_state_index=3)
         for action in np.random.default_rng(0).uniform(-0.5, 0.5, size=(4, 7)):
