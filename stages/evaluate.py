@@ -4,7 +4,8 @@
     python stages/evaluate.py <family> <suite> --cell NAME:CONDITION[:patch=FILE][:encoder=FILE][:source=S][:adaptive] ...
 
 Each cell (one condition of the victim) writes reports/metrics/eval/<name>.json (success and failure rate per
-task and suite, mean and std over seeds) and reports/eval/<name>.episodes.json (one record per episode).
+task and suite, mean and std over seeds) and reports/eval/<name>.episodes.json (one record per episode, without wall
+times: a rerun rewrites it byte for byte; the cell's physics, render and policy seconds go to reports/timings/).
 Several `--cell`s run in one pass: each task's simulators are built once for all of them (seconds each),
 and each cell's episodes are the ones it would get on its own.
 """
@@ -24,6 +25,7 @@ import typer
 from _common import ParamsError, load_params, one_line_errors, victim_dir, write_timing
 from edpa.envs import check_suite
 from edpa.evaluation import Condition, evaluate_conditions, fingerprint, summarize
+from edpa.evaluation.rollout import TIMING_FIELDS
 from edpa.io import write_json
 
 
@@ -84,7 +86,12 @@ def main(family: str, suite: str, cell: list[str] = typer.Option(None, help="NAM
     for c, cell_records in zip(cells, records):
         write_cell(c, family, suite, cell_records, p, metrics_dir, episodes_dir, victim=victim)
         write_timing(metrics_dir / f"{c.name}.json", wall / len(cells), workers=p.evaluate.workers,
-                     executor=p.evaluate.executor, cells_in_pass=len(cells))
+                     executor=p.evaluate.executor, cells_in_pass=len(cells), **episode_time_totals(cell_records))
+
+
+def episode_time_totals(records) -> dict:
+    """Seconds of physics, rendering and policy inference summed over a cell's episodes (all workers together)."""
+    return {field.removeprefix("time_"): round(sum(getattr(r, field) for r in records), 1) for field in TIMING_FIELDS}
 
 
 def write_cell(cell: Cell, family: str, suite: str, records, p, metrics_dir: Path, episodes_dir: Path, *,
@@ -98,7 +105,7 @@ def write_cell(cell: Cell, family: str, suite: str, records, p, metrics_dir: Pat
         side = next(iter(patches.values())).shape[-1]
         patch_area = round(side * side / p.env.image_size ** 2, 5)
         alpha1 = float(metadata["alpha1"]) if "alpha1" in metadata else None
-    write_json(episodes_dir / f"{cell.name}.episodes.json", [r.to_dict() for r in records])
+    write_json(episodes_dir / f"{cell.name}.episodes.json", [r.outcome() for r in records])
     write_json(metrics_dir / f"{cell.name}.json", {
         "family": family, "suite": suite, "condition": cell.condition, "defended": cell.encoder is not None,
         "adaptive": cell.adaptive, "source": cell.source, "patch_area": patch_area, "alpha1": alpha1,

@@ -138,7 +138,9 @@ def stage_server(work: Path):
 
 
 def metrics_snapshot(root: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(root)): p.read_bytes() for p in sorted((root / "reports/metrics").rglob("*.json"))}
+    """Every metrics file and every evaluation's per-episode records (both are free of wall times)."""
+    files = [*(root / "reports/metrics").rglob("*.json"), *(root / "reports/eval").glob("*.episodes.json")]
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(files)}
 
 
 @pytest.mark.slow
@@ -184,7 +186,7 @@ def test_smoke_pipeline_end_to_end(tmp_path):
                  "evaluate_edpa@openvla-spatial"]
         rerun = run(["dvc", "repro", "--force", "--single-item", *chain], work, 900)
         assert set(ran_stages(rerun)) == set(chain)
-        assert metrics_snapshot(work) == first, "the same params gave different metrics files"
+        assert metrics_snapshot(work) == first, "the same params gave different metrics or episodes files"
         # ... and byte-identical outputs: otherwise every stage downstream of the chain would now be stale.
         status = json.loads(run(["dvc", "status", "--json"], work, 300, stdout_only=True) or "{}")
         assert status == {}, f"a forced rerun with the same params changed outputs downstream stages read: {status}"

@@ -29,6 +29,14 @@ class EpisodeRecord:
     def to_dict(self) -> dict:
         return asdict(self)
 
+    def outcome(self) -> dict:
+        """What the episode did, without its wall times: equal on every rerun of the same seeds (the timings go to
+        the stage's run log), so a rerun rewrites an episodes file byte for byte."""
+        return {key: value for key, value in asdict(self).items() if key not in TIMING_FIELDS}
+
+
+TIMING_FIELDS = ("time_physics_s", "time_render_s", "time_policy_s")
+
 
 def observation_to_batch(obs: Observation, cameras: tuple[str, ...], paster=None) -> dict:
     batch = {}

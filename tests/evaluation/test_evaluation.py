@@ -56,8 +56,7 @@ def test_evaluation_is_deterministic(tmp_path):
     save_untrained("openvla_oft", tmp_path / "policy")
     runs = [evaluate(str(tmp_path / "policy"), "spatial", [0], 1, [0], workers=1, progress=False) for _ in range(2)]
     a, b = (r[0] for r in runs)
-    assert a.to_dict() | {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0} == \
-        b.to_dict() | {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
+    assert a.outcome() == b.outcome()
     assert a.policy_calls == -(-a.steps // 8)  # one frame per 8-step chunk
 
 
@@ -67,10 +66,9 @@ def test_ray_executor_gives_the_same_episodes_as_local(tmp_path):
     from edpa.models import save_untrained
 
     save_untrained("pi0", tmp_path / "policy", seed=1)
-    untimed = {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
     local = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False)
     on_ray = evaluate(str(tmp_path / "policy"), "spatial", [0], 2, [3], workers=2, progress=False, executor="ray")
-    assert [r.to_dict() | untimed for r in on_ray] == [r.to_dict() | untimed for r in local]
+    assert [r.outcome() for r in on_ray] == [r.outcome() for r in local]
 
 
 def test_several_conditions_go_out_task_by_task_and_come_back_per_condition(monkeypatch):
@@ -109,11 +107,10 @@ def test_conditions_evaluated_together_give_the_episodes_each_gets_alone(tmp_pat
     save_patches(tmp_path / "patch.safetensors", {c: torch.rand(3, 20, 20, generator=torch.Generator().manual_seed(i))
                                                   for i, c in enumerate(("agentview", "wrist"))})
     conditions = [Condition("clean"), Condition("random", str(tmp_path / "patch.safetensors"))]
-    untimed = {"time_physics_s": 0, "time_render_s": 0, "time_policy_s": 0}
     kwargs = dict(image_size=128, workers=2, progress=False, max_steps=24)
     together = evaluate_conditions(str(tmp_path / "policy"), "spatial", [0, 1], 1, [0], conditions, **kwargs)
     for condition, records in zip(conditions, together):
         alone = evaluate(str(tmp_path / "policy"), "spatial", [0, 1], 1, [0], condition, **kwargs)
-        assert [r.to_dict() | untimed for r in records] == [r.to_dict() | untimed for r in alone]
+        assert [r.outcome() for r in records] == [r.outcome() for r in alone]
     # The patch changed what the policy did (else the comparison would not tell the cells apart).
     assert [r.final_eef_pos for r in together[0]] != [r.final_eef_pos for r in together[1]]

@@ -67,6 +67,33 @@ def test_each_cell_records_the_victim_and_encoder_it_ran_on(tmp_path, monkeypatc
     assert clean["encoder"] is None and defended["encoder"] == fingerprint(encoder) and defended["defended"]
 
 
+def test_episodes_file_is_byte_identical_across_reruns_and_the_timings_go_to_the_run_log(tmp_path, monkeypatch):
+    from edpa.evaluation import EpisodeRecord
+
+    params = tmp_path / "params.yaml"
+    params.write_text("suites: [spatial]\ntasks: [0]\ntransfer: {targets: []}\ndefense: {pi0_suites: []}\n")
+    victim = tmp_path / "models" / "victims" / "openvla-spatial"
+    victim.mkdir(parents=True)
+    (victim / "model.safetensors").write_bytes(b"weights")
+    metrics_dir, episodes_dir = tmp_path / "reports" / "metrics" / "eval", tmp_path / "reports" / "eval"
+    episodes_files, timings = [], []
+    for run, seconds in enumerate((0.25, 1.5)):  # the same episodes, at another speed
+        def fake_rollouts(policy_dir, suite, tasks, episodes, seeds, conditions, seconds=seconds, **_):
+            return [[EpisodeRecord(suite, 0, "task", i, 0, i == 0, 10, 2, (0.1, 0.2, 0.3), seconds, 2 * seconds,
+                                   3 * seconds) for i in range(2)] for _ in conditions]
+
+        monkeypatch.setattr(evaluate_stage, "evaluate_conditions", fake_rollouts)
+        evaluate_stage.main("openvla", "spatial", cell=["cell:clean"], params=params, models=tmp_path / "models",
+                            metrics_dir=metrics_dir, episodes_dir=episodes_dir)
+        episodes_files.append((episodes_dir / "cell.episodes.json").read_bytes())
+        timings.append(json.loads((tmp_path / "reports" / "timings" / "eval" / "cell.json").read_text()))
+    assert episodes_files[0] == episodes_files[1]
+    records = json.loads(episodes_files[0])
+    assert [r["init_index"] for r in records] == [0, 1] and not any(k.startswith("time_") for k in records[0])
+    assert (timings[0]["physics_s"], timings[0]["render_s"], timings[0]["policy_s"]) == (0.5, 1.0, 1.5)
+    assert (timings[1]["physics_s"], timings[1]["render_s"], timings[1]["policy_s"]) == (3.0, 6.0, 9.0)
+
+
 def test_a_missing_patch_of_the_last_cell_stops_the_stage_before_any_episode(tmp_path, capsys, monkeypatch):
     import torch
 
