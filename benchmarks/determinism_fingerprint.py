@@ -31,6 +31,10 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
+from edpa.numeric_env import pin_openblas_kernel
+
+pin_openblas_kernel()  # as every stage does, before numpy loads
+
 import numpy as np
 import torch
 

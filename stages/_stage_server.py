@@ -27,6 +27,12 @@ import socket
 import struct
 import sys
 
+from edpa.numeric_env import pin_openblas_kernel
+
+# Every stage imports this module first, and so does the server: the kernels are pinned before numpy loads
+# (stdlib only, the one piece of edpa a server holds).
+pin_openblas_kernel()
+
 SERVER_ENV = "EDPA_STAGE_SERVER"
 CHILD_ENV = "EDPA_STAGE_SERVER_CHILD"
 # Heavy third-party imports of the stages (not edpa's own code, see the module docstring).
@@ -327,6 +333,9 @@ def main(address: str, warm_scenes: tuple[tuple[str, int], ...] = ()) -> None:
     import time
 
     started = time.perf_counter()
+    # The kernel pin (done at import) is all the server keeps of edpa: children import every edpa module afresh.
+    for name in [m for m in sys.modules if m == "edpa" or m.startswith("edpa.")]:
+        del sys.modules[name]
     environment = import_time_env(os.environ)
     simulator = all(os.environ.get(name) for name in SIMULATOR_ENV)
     if warm_scenes and not simulator:

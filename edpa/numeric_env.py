@@ -1,0 +1,42 @@
+"""Pin the one numeric backend choice that changes LIBERO's physics across machines.
+
+numpy's bundled OpenBLAS picks its kernels for the CPU when numpy is imported, and robosuite's operational-space
+controller runs numpy linear algebra every control step. On AVX-512 CPUs OpenBLAS picks its SkylakeX kernels,
+which round differently from the AVX2 (Haswell) ones and change trajectories and frame counts: measured on a
+Zen 4 EPYC (`OPENBLAS_CORETYPE=SkylakeX`: `collect@spatial` 5,883 frames against `dvc.lock`'s 5,887, session 52),
+on a Cascade Lake Xeon (its default SkylakeX: other demo states and actions; with Haswell, the same states and
+actions as the EPYC, session 54) and on a Zen 5 EPYC (default SkylakeX, session 55). The machines `dvc.lock` was
+recorded on ran with `OPENBLAS_CORETYPE=Haswell` set by their image. Stdlib only: it must run before numpy loads.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+OPENBLAS_KERNEL = "Haswell"
+# OpenBLAS's Haswell kernels use these instructions; a CPU without them keeps OpenBLAS's own choice.
+_REQUIRED_CPU_FLAGS = ("avx2", "fma")
+
+
+def _cpu_flags() -> set[str]:
+    try:
+        with open("/proc/cpuinfo") as cpuinfo:
+            for line in cpuinfo:
+                if line.startswith("flags"):
+                    return set(line.partition(":")[2].split())
+    except OSError:
+        pass
+    return set()
+
+
+def pin_openblas_kernel() -> str | None:
+    """Set `OPENBLAS_CORETYPE` to the kernels `dvc.lock` was recorded with, unless the caller set it already
+    or the CPU cannot run them. Returns the value in effect (None: OpenBLAS chooses). Call it before anything
+    imports numpy; afterwards it would have no effect, so that is an error."""
+    if "OPENBLAS_CORETYPE" not in os.environ and set(_REQUIRED_CPU_FLAGS) <= _cpu_flags():
+        if "numpy" in sys.modules:
+            raise RuntimeError("pin_openblas_kernel() called after numpy was imported: OpenBLAS has already "
+                               "picked its kernels; call it first")
+        os.environ["OPENBLAS_CORETYPE"] = OPENBLAS_KERNEL
+    return os.environ.get("OPENBLAS_CORETYPE")
