@@ -76,6 +76,18 @@ def debian_version(package: str) -> str | None:
     return out.stdout.strip() or None
 
 
+def cpu_model() -> dict:
+    """The first processor's vendor, family, model and name, as /proc/cpuinfo gives them."""
+    fields = {"vendor_id": "vendor", "cpu family": "family", "model": "model", "model name": "name"}
+    found = {}
+    if Path("/proc/cpuinfo").exists():
+        for line in Path("/proc/cpuinfo").read_text().split("\n\n", 1)[0].splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() in fields:
+                found[fields[key.strip()]] = value.strip()
+    return found
+
+
 def backends() -> dict:
     from numpy._core._multiarray_umath import __cpu_features__
 
@@ -83,6 +95,9 @@ def backends() -> dict:
         if Path("/proc/cpuinfo").exists() else []
     config = torch.__config__.show()
     return {
+        # llvmpipe compiles its shaders for the host CPU model: at equal Mesa, a Cascade Lake Xeon renders agentview
+        # other bytes than a Zen 4 or Zen 5 EPYC (which agree), so the model is part of what a fingerprint names.
+        "cpu": cpu_model(),
         "cpu_has": {flag: flag in flags for flag in ("avx2", "fma", "avx512f", "avx512_bf16")},
         "numpy_simd": sorted(name for name, found in __cpu_features__.items()
                              if found and name.startswith(("X86_V", "AVX512_"))),

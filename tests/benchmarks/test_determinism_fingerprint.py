@@ -35,3 +35,5 @@ def test_backends_name_the_dispatchers_that_decide_results(monkeypatch):
     found = bench.backends()
     assert found["torch_cpu_capability"] and found["versions"]["torch"].startswith("2.13")
     assert found["dispatch_variables"]["MKL_CBWR"] == "AVX2"
+    if Path("/proc/cpuinfo").exists():  # the CPU model (llvmpipe's code depends on it)
+        assert {"vendor", "family", "model"} <= set(found["cpu"])
