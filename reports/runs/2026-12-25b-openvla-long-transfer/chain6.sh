@@ -8,3 +8,5 @@ for s in collect@spatial collect@long collect@object collect@goal train_base@ope
   echo "=== $s $(date +%T)"; /usr/bin/time -f "%e s" dvc repro -s $s 2>&1 | grep -v "^\s*$" | tail -5
 done
 echo "=== done $(date +%T)"
+# evaluate@openvla-long failed at once (its random patch was not in the list); rerun after the chain:
+#   dvc repro -s random_patch@openvla-long evaluate@openvla-long  (log: chain6b_zen5.log)
