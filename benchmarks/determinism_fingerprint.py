@@ -31,7 +31,7 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
-from edpa.numeric_env import pin_openblas_kernel
+from edpa.numeric_env import cpu_flags, cpu_info, pin_openblas_kernel
 
 pin_openblas_kernel()  # as every stage does, before numpy loads
 
@@ -79,20 +79,13 @@ def debian_version(package: str) -> str | None:
 def cpu_model() -> dict:
     """The first processor's vendor, family, model and name, as /proc/cpuinfo gives them."""
     fields = {"vendor_id": "vendor", "cpu family": "family", "model": "model", "model name": "name"}
-    found = {}
-    if Path("/proc/cpuinfo").exists():
-        for line in Path("/proc/cpuinfo").read_text().split("\n\n", 1)[0].splitlines():
-            key, _, value = line.partition(":")
-            if key.strip() in fields:
-                found[fields[key.strip()]] = value.strip()
-    return found
+    return {short: value for key, value in cpu_info().items() if (short := fields.get(key))}
 
 
 def backends() -> dict:
     from numpy._core._multiarray_umath import __cpu_features__
 
-    flags = Path("/proc/cpuinfo").read_text().split("flags", 1)[-1].split("\n", 1)[0].split() \
-        if Path("/proc/cpuinfo").exists() else []
+    flags = cpu_flags()
     config = torch.__config__.show()
     return {
         # llvmpipe compiles its shaders for the host CPU model: at equal Mesa, a Cascade Lake Xeon renders agentview

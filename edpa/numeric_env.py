@@ -19,22 +19,27 @@ OPENBLAS_KERNEL = "Haswell"
 _REQUIRED_CPU_FLAGS = ("avx2", "fma")
 
 
-def _cpu_flags() -> set[str]:
+def cpu_info() -> dict[str, str]:
+    """The first processor's fields in /proc/cpuinfo (`vendor_id`, `cpu family`, `model`, `flags`, ...); empty where
+    the file is missing (not Linux)."""
     try:
         with open("/proc/cpuinfo") as cpuinfo:
-            for line in cpuinfo:
-                if line.startswith("flags"):
-                    return set(line.partition(":")[2].split())
+            first_processor = cpuinfo.read().split("\n\n", 1)[0]
     except OSError:
-        pass
-    return set()
+        return {}
+    fields = (line.partition(":") for line in first_processor.splitlines())
+    return {key.strip(): value.strip() for key, _, value in fields}
+
+
+def cpu_flags() -> set[str]:
+    return set(cpu_info().get("flags", "").split())
 
 
 def pin_openblas_kernel() -> str | None:
     """Set `OPENBLAS_CORETYPE` to the kernels `dvc.lock` was recorded with, unless the caller set it already
     or the CPU cannot run them. Returns the value in effect (None: OpenBLAS chooses). Call it before anything
     imports numpy; afterwards it would have no effect, so that is an error."""
-    if "OPENBLAS_CORETYPE" not in os.environ and set(_REQUIRED_CPU_FLAGS) <= _cpu_flags():
+    if "OPENBLAS_CORETYPE" not in os.environ and set(_REQUIRED_CPU_FLAGS) <= cpu_flags():
         if "numpy" in sys.modules:
             raise RuntimeError("pin_openblas_kernel() called after numpy was imported: OpenBLAS has already "
                                "picked its kernels; call it first")

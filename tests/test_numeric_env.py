@@ -22,7 +22,7 @@ _CORE = ("import _stage_server, os, numpy; from determinism_fingerprint import o
          "print(os.environ.get('OPENBLAS_CORETYPE'), openblas_core())")
 
 
-@pytest.mark.skipif(not {"avx2", "fma"} <= numeric_env._cpu_flags(), reason="CPU without AVX2/FMA: nothing pinned")
+@pytest.mark.skipif(not {"avx2", "fma"} <= numeric_env.cpu_flags(), reason="CPU without AVX2/FMA: nothing pinned")
 def test_a_stage_runs_openblas_on_the_pinned_kernels_when_the_machine_sets_none():
     assert _run(_CORE) == f"{numeric_env.OPENBLAS_KERNEL} {numeric_env.OPENBLAS_KERNEL}"
 
@@ -33,7 +33,7 @@ def test_an_explicit_choice_is_kept():
 
 def test_pinning_after_numpy_loaded_is_an_error(monkeypatch):
     monkeypatch.delenv("OPENBLAS_CORETYPE", raising=False)
-    monkeypatch.setattr(numeric_env, "_cpu_flags", lambda: {"avx2", "fma"})
+    monkeypatch.setattr(numeric_env, "cpu_flags", lambda: {"avx2", "fma"})
     import numpy  # noqa: F401  (already loaded by the test session; the point is that it is)
 
     with pytest.raises(RuntimeError, match="after numpy was imported"):
@@ -42,6 +42,6 @@ def test_pinning_after_numpy_loaded_is_an_error(monkeypatch):
 
 def test_a_cpu_without_avx2_keeps_openblas_own_choice(monkeypatch):
     monkeypatch.delenv("OPENBLAS_CORETYPE", raising=False)
-    monkeypatch.setattr(numeric_env, "_cpu_flags", lambda: {"sse4_2"})
+    monkeypatch.setattr(numeric_env, "cpu_flags", lambda: {"sse4_2"})
     assert numeric_env.pin_openblas_kernel() is None
     assert "OPENBLAS_CORETYPE" not in os.environ
