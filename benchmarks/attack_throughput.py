@@ -35,7 +35,6 @@ import argparse
 import contextlib
 import json
 import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -46,6 +45,7 @@ import yaml
 from edpa.attacks.edpa import EDPA, EDPAObjective, _conv_backward_backend, sign_ascent_step
 from edpa.attacks.patch import apply_patch, patch_side, random_top_left
 from edpa.attacks.pool import FramePool
+from edpa.numeric_env import machine_summary
 
 DEFAULT_OUTPUT = Path("reports/benchmarks/attack_throughput.json")
 FAMILIES = ("openvla", "openvla_oft", "pi0")
@@ -414,8 +414,7 @@ def main(argv=None) -> None:
         "warmup": args.warmup,
         "repeats": args.repeats,
         "device": str(device),
-        "cpu": platform.processor() or platform.machine(),
-        "cores": os.cpu_count(),
+        "machine": machine_summary(),
         "torch": torch.__version__,
         "matmul_size": args.matmul_size,
         "targets": {"cost_ratio_edpa_over_naive_max": TARGET_COST_RATIO,

@@ -31,7 +31,7 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
-from edpa.numeric_env import cpu_flags, cpu_info, pin_openblas_kernel
+from edpa.numeric_env import cpu_flags, cpu_model, pin_openblas_kernel
 
 pin_openblas_kernel()  # as every stage does, before numpy loads
 
@@ -74,12 +74,6 @@ def debian_version(package: str) -> str | None:
     except OSError:
         return None
     return out.stdout.strip() or None
-
-
-def cpu_model() -> dict:
-    """The first processor's vendor, family, model and name, as /proc/cpuinfo gives them."""
-    fields = {"vendor_id": "vendor", "cpu family": "family", "model": "model", "model name": "name"}
-    return {short: value for key, value in cpu_info().items() if (short := fields.get(key))}
 
 
 def backends() -> dict:

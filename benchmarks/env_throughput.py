@@ -14,7 +14,6 @@ import contextlib
 import io
 import json
 import os
-import platform
 import time
 from pathlib import Path
 
@@ -25,6 +24,7 @@ import numpy as np  # noqa: E402
 
 from edpa.envs import LiberoEnv, RenderSettings, get_task  # noqa: E402
 from edpa.envs.libero_env import CAMERAS  # noqa: E402
+from edpa.numeric_env import machine_summary  # noqa: E402
 
 
 def random_actions(steps: int, seed: int) -> np.ndarray:
@@ -177,7 +177,7 @@ def main() -> None:
         "task": f"{args.suite}/{args.task} {task.name}",
         "image_size": args.image_size,
         "steps": args.steps,
-        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, LP_NUM_THREADS="
+        "machine": f"{machine_summary()}, LP_NUM_THREADS="
                    f"{os.environ['LP_NUM_THREADS']}, MUJOCO_GL={os.environ['MUJOCO_GL']}",
         "rows": rows,
         "repeats": args.repeats,

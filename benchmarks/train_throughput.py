@@ -12,7 +12,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import time
 from pathlib import Path
 
@@ -20,6 +19,7 @@ import numpy as np
 import torch
 
 from edpa.models import ActionStats, make_model
+from edpa.numeric_env import machine_summary
 
 INSTRUCTION = "pick up the black bowl between the plate and the ramekin and place it on the plate"
 
@@ -71,7 +71,7 @@ def main() -> None:
                 rate = samples_per_s(family, threads, batch_size, args.image_size, args.steps, args.warmup)
                 rows.append({"family": family, "threads": threads, "batch_size": batch_size, "samples_per_s": rate})
                 print(f"{family:<12} {threads:>7} {batch_size:>5} {rate:>10.1f}", flush=True)
-    result = {"machine": f"{platform.machine()}, {os.cpu_count()} cores", "torch": torch.__version__,
+    result = {"machine": machine_summary(), "torch": torch.__version__,
               "image_size": args.image_size, "steps_timed": args.steps, "load_average_after": os.getloadavg(),
               "rows": rows}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)

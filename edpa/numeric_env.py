@@ -35,6 +35,27 @@ def cpu_flags() -> set[str]:
     return set(cpu_info().get("flags", "").split())
 
 
+def cpu_model() -> dict[str, str]:
+    """The first processor's vendor, family, model and name: what decides OpenBLAS's and llvmpipe's kernels, so
+    what a benchmark or a fingerprint must name (two "AMD EPYC" VMs of different families differ in both)."""
+    fields = {"vendor_id": "vendor", "cpu family": "family", "model": "model", "model name": "name"}
+    return {short: value for key, value in cpu_info().items() if (short := fields.get(key))}
+
+
+def machine_summary() -> str:
+    """One line naming this machine's CPU and core count, e.g. "AMD EPYC (AuthenticAMD family 26 model 2), 2
+    cores", for benchmark records; the architecture alone where /proc/cpuinfo is missing."""
+    import platform
+
+    model = cpu_model()
+    if model:
+        cpu = f"{model.get('name', '?')} ({model.get('vendor', '?')} family {model.get('family', '?')} model " \
+              f"{model.get('model', '?')})"
+    else:
+        cpu = platform.processor() or platform.machine()
+    return f"{cpu}, {os.cpu_count()} cores"
+
+
 def pin_openblas_kernel() -> str | None:
     """Set `OPENBLAS_CORETYPE` to the kernels `dvc.lock` was recorded with, unless the caller set it already
     or the CPU cannot run them. Returns the value in effect (None: OpenBLAS chooses). Call it before anything

@@ -45,3 +45,16 @@ def test_a_cpu_without_avx2_keeps_openblas_own_choice(monkeypatch):
     monkeypatch.setattr(numeric_env, "cpu_flags", lambda: {"sse4_2"})
     assert numeric_env.pin_openblas_kernel() is None
     assert "OPENBLAS_CORETYPE" not in os.environ
+
+
+def test_the_machine_summary_names_the_cpu_model_and_cores(monkeypatch):
+    monkeypatch.setattr(numeric_env, "cpu_info", lambda: {"vendor_id": "AuthenticAMD", "cpu family": "26",
+                                                          "model": "2", "model name": "AMD EPYC", "flags": "avx2"})
+    monkeypatch.setattr(os, "cpu_count", lambda: 2)
+    assert numeric_env.machine_summary() == "AMD EPYC (AuthenticAMD family 26 model 2), 2 cores"
+
+
+def test_without_cpuinfo_the_machine_summary_falls_back_to_the_architecture(monkeypatch):
+    monkeypatch.setattr(numeric_env, "cpu_info", lambda: {})
+    assert numeric_env.machine_summary().endswith(f", {os.cpu_count()} cores")
+    assert numeric_env.cpu_model() == {}
