@@ -20,8 +20,6 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
-import os
-import platform
 import tempfile
 import time
 from pathlib import Path
@@ -29,6 +27,7 @@ from pathlib import Path
 from edpa.data.dataset import DemoDataset  # noqa: F401  (import cost out of the timed region)
 from edpa.evaluation import evaluate
 from edpa.models import FAMILIES, save_untrained
+from edpa.numeric_env import machine_summary
 
 
 def _run_episodes(policy_dir: Path, args: argparse.Namespace, workers: int) -> list:
@@ -101,7 +100,7 @@ def main() -> None:
               f"   rounds: {', '.join(f'{s:.2f}x' for s in r['round_speedups'])}")
     result = {"suite": args.suite, "episodes": args.episodes, "rounds": args.rounds, "image_size": args.image_size,
               "render_size": args.render_size, "target_speedup_2_workers": 1.7,
-              "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores", "rows": rows}
+              "machine": machine_summary(), "rows": rows}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2))
