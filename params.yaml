@@ -130,8 +130,11 @@ defense:                   # adversarial fine-tuning of the visual encoder (Algo
   # openvla's chunked victim at the shared 300 iterations, lr 1e-5: EDPA 76.7 -> 86.7% (no protection); at 3,000
   # iterations, lr 1e-4: EDPA 76.7 -> 43.3% (11 / 1 paired, p = 0.006), clean 26.7 -> 30.0%, adaptive EDPA 86.7%
   # (spatial, 30 episodes; reports/runs/2026-12-21c-openvla-defense-budget/). ~23 min per suite here.
+  # openvla's K = 4 inner EDPA steps (the paper's K is 1; params/paper.yaml keeps it): on four own-chain victims, 120
+  # paired episodes, EDPA 100 -> 77.5% vs K = 1's 85.0% (4 / 13, p = 0.049), adaptive 84.2 vs 93.3% (3 / 14, p =
+  # 0.013), clean 46.7 vs 48.3% (13 / 15, p = 0.85); ~28 min per suite vs ~15 (reports/runs/2026-12-25e-*/four_suites.txt).
   per_family:              # one entry per family ({} = the shared fields): defend@<family> depends on its own entry
-    openvla: {lr: 1.0e-4, iterations: 3000}
+    openvla: {lr: 1.0e-4, iterations: 3000, inner_steps: 4}
     openvla_oft: {}
     pi0: {}
 
