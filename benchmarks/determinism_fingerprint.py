@@ -121,15 +121,10 @@ def demo_fingerprint(params_path: Path) -> dict:
 
 def training_fingerprint(family: str, steps: int = 4, image_size: int = 64) -> str:
     """Weights after a few seeded AdamW steps on a synthetic batch (augmentation on, as the stages train)."""
-    from train_throughput import synthetic_batch
-
-    from edpa.models import ActionStats, make_model
+    from train_throughput import synthetic_batch, synthetic_policy
 
     torch.manual_seed(0)
-    policy = make_model(family, {"image_size": image_size})
-    rng = np.random.default_rng(0)
-    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (512, 7)).astype(np.float32)),
-                            ActionStats.from_array(rng.normal(size=(512, 8)).astype(np.float32), raw_dims=()))
+    policy = synthetic_policy(family, image_size)
     optimizer = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     batch = synthetic_batch(policy, 32, image_size, torch.Generator().manual_seed(0))
     policy.train()

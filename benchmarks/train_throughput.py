@@ -24,6 +24,16 @@ from edpa.numeric_env import machine_summary
 INSTRUCTION = "pick up the black bowl between the plate and the ramekin and place it on the plate"
 
 
+def synthetic_policy(family: str, image_size: int):
+    """A fresh victim of `family` with fixed arbitrary action and proprio statistics (what training needs to run);
+    seed torch's global generator before the call to fix its initial weights."""
+    policy = make_model(family, {"image_size": image_size})
+    rng = np.random.default_rng(0)
+    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (512, 7)).astype(np.float32)),
+                            ActionStats.from_array(rng.normal(size=(512, 8)).astype(np.float32), raw_dims=()))
+    return policy
+
+
 def synthetic_batch(policy, batch_size: int, image_size: int, generator: torch.Generator) -> dict:
     batch = {c: torch.rand(batch_size, 3, image_size, image_size, generator=generator) for c in policy.cameras}
     batch["proprio"] = torch.randn(batch_size, 8, generator=generator)
@@ -35,10 +45,7 @@ def synthetic_batch(policy, batch_size: int, image_size: int, generator: torch.G
 
 def samples_per_s(family: str, threads: int, batch_size: int, image_size: int, steps: int, warmup: int) -> float:
     torch.set_num_threads(threads)
-    policy = make_model(family, {"image_size": image_size})
-    rng = np.random.default_rng(0)
-    policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (512, 7)).astype(np.float32)),
-                            ActionStats.from_array(rng.normal(size=(512, 8)).astype(np.float32), raw_dims=()))
+    policy = synthetic_policy(family, image_size)
     optimizer = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     batch = synthetic_batch(policy, batch_size, image_size, torch.Generator().manual_seed(0))
     policy.train()

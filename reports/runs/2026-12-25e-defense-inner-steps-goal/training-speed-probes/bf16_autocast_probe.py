@@ -1,15 +1,11 @@
-import time, sys, torch, numpy as np
+import time, sys, torch
 sys.path.insert(0, "benchmarks")
-from train_throughput import synthetic_batch
-from edpa.models import ActionStats, make_model
+from train_throughput import synthetic_batch, synthetic_policy
 torch.set_num_threads(2)
 for family in ["openvla", "openvla_oft", "pi0"]:
     for mode in ["fp32", "bf16", "fp32", "bf16"]:
         torch.manual_seed(0)
-        policy = make_model(family, {"image_size": 64})
-        rng = np.random.default_rng(0)
-        policy.set_action_stats(ActionStats.from_array(rng.uniform(-1, 1, (512, 7)).astype(np.float32)),
-                                ActionStats.from_array(rng.normal(size=(512, 8)).astype(np.float32), raw_dims=()))
+        policy = synthetic_policy(family, 64)
         opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
         batch = synthetic_batch(policy, 32, 64, torch.Generator().manual_seed(0))
         policy.train()
