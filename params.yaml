@@ -132,7 +132,7 @@ defense:                   # adversarial fine-tuning of the visual encoder (Algo
   # (spatial, 30 episodes; reports/runs/2026-12-21c-openvla-defense-budget/). ~23 min per suite here.
   # openvla's K = 4 inner EDPA steps (the paper's K is 1; params/paper.yaml keeps it): on four own-chain victims, 120
   # paired episodes, EDPA 100 -> 77.5% vs K = 1's 85.0% (4 / 13, p = 0.049), adaptive 84.2 vs 93.3% (3 / 14, p =
-  # 0.013), clean 46.7 vs 48.3% (13 / 15, p = 0.85); ~28 min per suite vs ~15 (reports/runs/2026-12-25e-*/four_suites.txt).
+  # 0.013), clean 46.7 vs 48.3% (13 / 15, p = 0.85); 28-31 min per suite vs 15-17 (reports/runs/2026-12-25e-*/four_suites.txt).
   per_family:              # one entry per family ({} = the shared fields): defend@<family> depends on its own entry
     openvla: {lr: 1.0e-4, iterations: 3000, inner_steps: 4}
     openvla_oft: {}
